@@ -1,0 +1,74 @@
+# rf: adaptive sampling of reflectance fields (Fuchs et al. 2007) as small tools over a session folder.
+#   make          build every tool into bin/
+#   make test     install what is missing, build, run the unit tests and the bats suites
+#   make bench    benchmarks (time, memory and error side by side); never part of make test
+#   make demo     a session on a fresh machine: fixed pattern, triangulation, weights for a real map
+#   make clean
+SHELL := bash
+.SHELLFLAGS := -euo pipefail -c
+.DELETE_ON_ERROR:
+.SUFFIXES:
+
+VERSION := 0.1.0
+PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json
+CXX ?= g++
+CXXFLAGS ?= -O2
+CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP
+PKG_CFLAGS = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags $(PKGS)))
+CPPFLAGS += -Ilib $(PKG_CFLAGS) -DRF_VERSION='"$(VERSION)"'
+LDLIBS += $(shell pkg-config --libs $(PKGS)) -fopenmp
+
+LIB_SRCS := $(filter-out %_test.cpp,$(wildcard lib/*/*.cpp))
+TEST_SRCS := $(wildcard lib/*/*_test.cpp)
+TOOLS := $(notdir $(wildcard tools/*))
+BINS := $(addprefix bin/,$(TOOLS))
+LIB := build/librf.a
+
+all: $(BINS)
+
+build/%.o: %.cpp
+	@mkdir -p $(@D)
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+
+$(LIB): $(LIB_SRCS:%.cpp=build/%.o)
+	@mkdir -p $(@D)
+	rm -f $@ && ar rcs $@ $^
+
+bin/%: build/tools/%/main.o $(LIB)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
+build/unit-tests: $(TEST_SRCS:%.cpp=build/%.o) $(LIB)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) -lgtest -lgtest_main -pthread
+
+build/bench-geometry: build/tests/bench/bench_geometry.o $(LIB)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
+deps:
+	scripts/install-deps
+
+# test and demo first make sure the machine has what they need, then build in a sub-make.
+test: deps
+	$(MAKE) --no-print-directory test-run
+
+test-run: all build/unit-tests
+	build/unit-tests --gtest_brief=1
+	bats --formatter tap tests tools | tee build/bats.tap | grep -v '^ok ' || true
+	@tests/bats-summary build/bats.tap
+
+bench: deps
+	$(MAKE) --no-print-directory bench-run
+
+bench-run: all build/bench-geometry
+	build/bench-geometry
+
+DEMO_SESSION ?= demo-session
+demo: deps
+	$(MAKE) --no-print-directory all
+	$(MAKE) --no-print-directory -f pipelines/fixed.mk SESSION=$(DEMO_SESSION) N=256 summary
+
+clean:
+	rm -rf bin build
+
+.PHONY: all deps test test-run bench bench-run demo clean
+-include $(shell find build -name '*.d' 2>/dev/null)

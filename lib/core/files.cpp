@@ -1,0 +1,90 @@
+#include "core/files.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace rf {
+namespace {
+std::string errno_text() { return std::strerror(errno); }
+
+std::string parent_dir(const std::string& path) {
+  auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+void fsync_path(const std::string& path, int flags) {
+  int fd = ::open(path.c_str(), flags);
+  if (fd < 0) throw Error(path, "", "cannot open for fsync: " + errno_text());
+  int rc = ::fsync(fd);
+  ::close(fd);
+  if (rc != 0 && flags != O_RDONLY) throw Error(path, "", "fsync failed: " + errno_text());
+}
+}  // namespace
+
+bool file_exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+std::string read_text(const std::string& path) {
+  std::ostringstream ss;
+  if (path == "-") {
+    ss << std::cin.rdbuf();
+    return ss.str();
+  }
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) throw Error(path, "", "cannot read: " + errno_text());
+  if (S_ISDIR(st.st_mode)) throw Error(path, "", "is a folder, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "", "cannot read: " + errno_text());
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_atomic(const std::string& path, const std::function<void(const std::string&)>& write) {
+  const std::string dir = parent_dir(path);
+  const std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  std::string tmpl = dir + "/." + base + ".tmp.XXXXXX";
+  int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) throw Error(path, "", "cannot create a temporary file in " + dir + ": " + errno_text());
+  ::fchmod(fd, 0644);
+  ::close(fd);
+  const std::string tmp = tmpl;
+  try {
+    write(tmp);
+    fsync_path(tmp, O_RDWR);
+    if (::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path, "", "cannot rename into place: " + errno_text());
+  } catch (...) {
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  fsync_path(dir, O_RDONLY);
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::cout << text << std::flush;
+    if (!std::cout) throw Error("-", "", "cannot write to standard output");
+    return;
+  }
+  write_atomic(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw Error(path, "", "cannot write: " + errno_text());
+  });
+}
+
+}  // namespace rf

@@ -1,0 +1,21 @@
+// Reading inputs and writing outputs atomically (temporary file in the target's folder, fsync, rename).
+#pragma once
+#include <functional>
+#include <string>
+
+namespace rf {
+
+// Whole file (or standard input for "-") as a string. Throws rf::Error naming the file.
+std::string read_text(const std::string& path);
+
+// Calls write(tmp_path) to produce the file under a temporary name in the same folder, then fsyncs it,
+// renames it over `path` and fsyncs the folder. On any failure the temporary is removed and `path` is
+// untouched. This is the only way the project writes an output file.
+void write_atomic(const std::string& path, const std::function<void(const std::string& tmp_path)>& write);
+
+// Text output: "-" writes to standard output, anything else goes through write_atomic.
+void write_text(const std::string& path, const std::string& text);
+
+bool file_exists(const std::string& path);
+
+}  // namespace rf

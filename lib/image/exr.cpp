@@ -1,0 +1,95 @@
+#include "image/exr.hpp"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfTestFile.h>
+#include <ImfThreading.h>
+#include <half.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+
+namespace rf {
+
+void set_exr_threads(int n) { Imf::setGlobalThreadCount(n); }
+
+Image read_exr(const std::string& path) {
+  if (!file_exists(path)) throw Error(path, "", "no such file");
+  bool tiled = false;
+  if (!Imf::isOpenExrFile(path.c_str(), tiled)) throw Error(path, "", "not an OpenEXR file");
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i dw = file.header().dataWindow();
+    Image img;
+    img.width = dw.max.x - dw.min.x + 1;
+    img.height = dw.max.y - dw.min.y + 1;
+    if (img.width <= 0 || img.height <= 0) throw Error(path, "", "empty data window");
+    img.rgb.assign(static_cast<size_t>(img.width) * img.height * 3, 0.f);
+    const Imf::ChannelList& ch = file.header().channels();
+    const bool has_rgb = ch.findChannel("R") && ch.findChannel("G") && ch.findChannel("B");
+    const bool has_y = ch.findChannel("Y");
+    if (!has_rgb && !has_y) throw Error(path, "channels", "needs R, G and B (or Y)");
+    Imf::FrameBuffer fb;
+    const size_t xs = 3 * sizeof(float), ys = xs * img.width;
+    const char* names[3] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c)
+      fb.insert(has_rgb ? names[c] : "Y", Imf::Slice::Make(Imf::FLOAT, img.rgb.data() + c, dw, xs, ys));
+    file.setFrameBuffer(fb);
+    file.readPixels(dw.min.y, dw.max.y);
+    return img;
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(path, "", std::string("cannot read OpenEXR: ") + e.what());
+  }
+}
+
+void write_exr(const std::string& path, const Image& img, PixelFormat format) {
+  if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3)
+    throw Error(path, "", "image has no pixels or a wrong buffer size");
+  write_atomic(path, [&](const std::string& tmp) {
+    try {
+      Imf::Header header(img.width, img.height);
+      const Imf::PixelType pt = format == PixelFormat::half ? Imf::HALF : Imf::FLOAT;
+      header.channels().insert("R", Imf::Channel(pt));
+      header.channels().insert("G", Imf::Channel(pt));
+      header.channels().insert("B", Imf::Channel(pt));
+      Imf::OutputFile file(tmp.c_str(), header);
+      Imf::FrameBuffer fb;
+      const Imath::Box2i dw = header.dataWindow();
+      std::vector<half> halfs;
+      const char* names[3] = {"R", "G", "B"};
+      if (format == PixelFormat::half) {
+        halfs.resize(img.rgb.size());
+        for (size_t i = 0; i < img.rgb.size(); ++i) halfs[i] = half(img.rgb[i]);
+        for (int c = 0; c < 3; ++c)
+          fb.insert(names[c], Imf::Slice::Make(Imf::HALF, halfs.data() + c, dw, 3 * sizeof(half),
+                                               3 * sizeof(half) * img.width));
+      } else {
+        for (int c = 0; c < 3; ++c)
+          fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, img.rgb.data() + c, dw, 3 * sizeof(float),
+                                               3 * sizeof(float) * img.width));
+      }
+      file.setFrameBuffer(fb);
+      file.writePixels(img.height);
+    } catch (const std::exception& e) {
+      throw Error(path, "", std::string("cannot write OpenEXR: ") + e.what());
+    }
+  });
+}
+
+void check_finite(const Image& img, const std::string& path) {
+  for (size_t i = 0; i < img.rgb.size(); ++i) {
+    if (std::isfinite(img.rgb[i])) continue;
+    const size_t p = i / 3;
+    throw Error(path, "pixel (" + std::to_string(p % img.width) + ", " + std::to_string(p / img.width) + ")",
+                std::string(std::isnan(img.rgb[i]) ? "is NaN" : "is infinite") + " in channel " + "RGB"[i % 3]);
+  }
+}
+
+}  // namespace rf

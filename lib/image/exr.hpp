@@ -1,0 +1,25 @@
+// OpenEXR images as linear float RGB. Reads half or float R,G,B (or a single Y channel);
+// writes half or float. Uses OpenEXR's own thread pool.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace rf {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<float> rgb;  // width*height*3, row-major, top row first, interleaved R,G,B
+  const float* at(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
+  float* at(int x, int y) { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
+};
+
+enum class PixelFormat { half, float32 };
+
+void set_exr_threads(int n);
+Image read_exr(const std::string& path);
+void write_exr(const std::string& path, const Image& img, PixelFormat format);
+
+// Throws rf::Error naming the first NaN or Inf pixel.
+void check_finite(const Image& img, const std::string& path);
+
+}  // namespace rf

@@ -1,0 +1,27 @@
+// Reading and writing direction sets (rf/set/1) and direction lists given as theta/phi or unit vectors.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/manifest.hpp"
+#include "sphere/direction.hpp"
+
+namespace rf {
+
+struct DirectionSet {
+  std::string convention = "rf-zup";
+  int iteration = 0;
+  std::vector<int> ids;
+  std::vector<Vec3> dirs;
+  std::vector<std::string> kernels;  // "" where the file names none
+  std::vector<int> inserted;         // iteration of insertion
+};
+
+// Reads and validates an rf/set/1 manifest: ids unique, angles finite. Errors name the file and the field.
+DirectionSet read_set(const std::string& path);
+json set_to_json(const DirectionSet& set);
+
+// A direction from {"theta_rad", "phi_rad"} or {"dir": [x, y, z]} (unit within 1e-6). `field` names it in errors.
+Vec3 parse_direction(const json& j, const std::string& field);
+
+}  // namespace rf

@@ -1,0 +1,46 @@
+// Fixed sampling patterns (paper section 7): virtual charges moved from pseudo-random starts to equilibrium.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sphere/direction.hpp"
+
+namespace rf {
+
+enum class PatternMode {
+  // The paper's: `charges` on the whole sphere, keep those with z >= 0 (the count varies around charges/2).
+  sphere,
+  // Exactly `count` on the upper hemisphere: each charge has a mirror image at (x, y, -z); the 2*count charges
+  // reach the equilibrium of a mirror-symmetric whole-sphere configuration. The image repels its charge from the
+  // horizon, so no direction lies on or below it.
+  hemisphere,
+};
+
+struct PatternOptions {
+  int count = 256;       // hemisphere mode: directions; sphere mode: ignored when charges > 0 (default 2*count)
+  int charges = 0;       // sphere mode: charges on the whole sphere (0 = 2*count)
+  PatternMode mode = PatternMode::hemisphere;
+  uint64_t seed = 1;
+  int max_iterations = 20000;
+  double gradient_tol = 1e-7;  // stop when the largest tangential force is below this times the mean radial force
+};
+
+struct Pattern {
+  std::vector<Vec3> directions;  // upper hemisphere, sorted by theta then phi
+  int charges = 0;               // charges on the whole sphere in the final configuration
+  double energy = 0;             // Coulomb energy sum 1/r_ij of all charges (unit sphere)
+  int iterations = 0;
+  double max_force = 0;          // largest tangential force on a charge at the end
+  double min_nn_rad = 0, mean_nn_rad = 0;  // nearest-neighbour angles among `directions`
+};
+
+Pattern fixed_pattern(const PatternOptions& opt);
+
+// Coulomb energy of points on the unit sphere (for tests and benchmarks).
+double coulomb_energy(const std::vector<Vec3>& points);
+
+// Smallest and mean nearest-neighbour angle (radians) of a direction set.
+void nearest_neighbour_angles(const std::vector<Vec3>& dirs, double* min_rad, double* mean_rad);
+
+}  // namespace rf

@@ -1,0 +1,71 @@
+#include "sphere/fixed_pattern.hpp"
+
+#include <gtest/gtest.h>
+
+namespace rf {
+namespace {
+
+// Best known Thomson-problem minima (Wales' Cambridge Cluster Database). A local minimum reached from a random
+// start is within a few 1e-6 of them for these N, so 1e-4 relative leaves room only for an unconverged run.
+struct Thomson {
+  int n;
+  double energy;
+};
+class ThomsonTest : public ::testing::TestWithParam<Thomson> {};
+
+TEST_P(ThomsonTest, WholeSphereEnergyMatchesBestKnownMinimum) {
+  PatternOptions opt;
+  opt.mode = PatternMode::sphere;
+  opt.charges = GetParam().n;
+  opt.seed = 7;
+  Pattern p = fixed_pattern(opt);
+  EXPECT_EQ(p.charges, GetParam().n);
+  EXPECT_NEAR(p.energy / GetParam().energy, 1.0, 1e-4);
+  EXPECT_GE(p.energy, GetParam().energy * (1 - 1e-12));  // never below the best known minimum
+}
+INSTANTIATE_TEST_SUITE_P(Minima, ThomsonTest,
+                         ::testing::Values(Thomson{100, 4448.350634331}, Thomson{200, 18438.842717530},
+                                           Thomson{470, 104822.886324279}));
+
+TEST(FixedPattern, HemisphereModeGivesExactlyNAboveTheHorizon) {
+  for (int n : {2, 17, 256}) {
+    PatternOptions opt;
+    opt.count = n;
+    Pattern p = fixed_pattern(opt);
+    ASSERT_EQ(static_cast<int>(p.directions.size()), n);
+    EXPECT_EQ(p.charges, 2 * n);
+    for (const Vec3& d : p.directions) {
+      EXPECT_NEAR(d.norm(), 1.0, 1e-15);
+      EXPECT_GT(d.z(), 0.0);
+    }
+    // The mirrored configuration's energy equals the energy of the 2n charges on the whole sphere.
+    std::vector<Vec3> all = p.directions;
+    for (const Vec3& d : p.directions) all.emplace_back(d.x(), d.y(), -d.z());
+    EXPECT_NEAR(coulomb_energy(all) / p.energy, 1.0, 1e-12);
+  }
+}
+
+TEST(FixedPattern, DeterministicForASeedAndDifferentAcrossSeeds) {
+  PatternOptions opt;
+  opt.count = 64;
+  opt.seed = 3;
+  Pattern a = fixed_pattern(opt), b = fixed_pattern(opt);
+  ASSERT_EQ(a.directions.size(), b.directions.size());
+  for (size_t i = 0; i < a.directions.size(); ++i) EXPECT_EQ(a.directions[i], b.directions[i]);  // bitwise
+  opt.seed = 4;
+  Pattern c = fixed_pattern(opt);
+  EXPECT_NE(a.directions[0], c.directions[0]);
+}
+
+TEST(FixedPattern, HemisphereSpacingIsEven) {
+  PatternOptions opt;
+  opt.count = 256;
+  Pattern p = fixed_pattern(opt);
+  // An even pattern of 256 on 2 pi sr has a hexagonal spacing of about sqrt(2 pi / 256 * 2 / sqrt 3) = 0.168 rad;
+  // the minimum may not fall far below the mean (random patterns would reach near 0).
+  EXPECT_NEAR(p.mean_nn_rad, 0.168, 0.02);
+  EXPECT_GT(p.min_nn_rad, 0.8 * p.mean_nn_rad);
+}
+
+}  // namespace
+}  // namespace rf
