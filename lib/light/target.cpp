@@ -1,0 +1,153 @@
+#include "light/target.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace rf {
+
+Projection parse_projection(const std::string& name) {
+  if (name == "latlong") return Projection::latlong;
+  if (name == "angular") return Projection::angular;
+  if (name == "fisheye") return Projection::fisheye;
+  throw Error("", "projection", "is \"" + name + "\"; expected latlong, angular or fisheye");
+}
+
+int texel_parts(const Image& map, const MapLight& how, int x, int y, TexelPart parts[2]) {
+  const double W = map.width, H = map.height;
+  switch (how.projection) {
+    case Projection::latlong: {
+      const double phi = M_PI - 2 * M_PI * (x + 0.5) / W;
+      const double dphi = 2 * M_PI / W;
+      const double t0 = M_PI * y / H, t1 = M_PI * (y + 1) / H;
+      const double c0 = std::cos(t0), c1 = std::cos(t1);
+      if (t1 <= M_PI / 2 || t0 >= M_PI / 2) {
+        parts[0] = {dir_from_theta_phi(0.5 * (t0 + t1), phi), dphi * (c0 - c1)};
+        return 1;
+      }
+      parts[0] = {dir_from_theta_phi(0.5 * (t0 + M_PI / 2), phi), dphi * c0};
+      parts[1] = {dir_from_theta_phi(0.5 * (M_PI / 2 + t1), phi), dphi * -c1};
+      return 2;
+    }
+    case Projection::angular: {
+      const double u = 2 * (x + 0.5) / W - 1, v = 1 - 2 * (y + 0.5) / H;
+      const double r = std::hypot(u, v);
+      if (r > 1) return 0;
+      const double a = M_PI * r;
+      const double s = r > 0 ? std::sin(a) / r : M_PI;
+      parts[0] = {Vec3(std::cos(a), -u * s, v * s), M_PI * s * (2 / W) * (2 / H)};
+      return 1;
+    }
+    case Projection::fisheye: {
+      const double cx = how.lens.cx >= 0 ? how.lens.cx : W / 2, cy = how.lens.cy >= 0 ? how.lens.cy : H / 2;
+      const double R = how.lens.radius > 0 ? how.lens.radius : std::min(W, H) / 2;
+      const double u = (x + 0.5 - cx) / R, v = (cy - (y + 0.5)) / R;
+      const double rho = std::hypot(u, v);
+      if (rho > 2) return 0;  // beyond 180 degrees from the zenith: not a direction
+      const double theta = M_PI / 2 * rho;
+      const double s = rho > 0 ? std::sin(theta) / rho : M_PI / 2;
+      parts[0] = {Vec3(-u * s, v * s, std::cos(theta)), s * (M_PI / 2) / (R * R)};
+      return 1;
+    }
+  }
+  return 0;
+}
+
+namespace {
+
+// Accumulates k over blocks of rows in a fixed partition, each block by one thread into its own sparse result,
+// then adds the blocks in order: the sums are the same whatever the number of threads.
+struct Block {
+  std::vector<std::pair<int, Rgb>> k;
+  Rgb upper{{0, 0, 0}}, dropped{{0, 0, 0}};
+  double solid_angle_upper = 0;
+  long texels = 0;
+};
+
+void add_lambda(const Lambda& l, const Rgb& rad_times_omega, std::vector<Rgb>& dense, std::vector<int>& touched) {
+  for (int c = 0; c < 3; ++c) {
+    const int v = l.v[c];
+    if (v < 0 || l.w[c] == 0) continue;
+    Rgb& acc = dense[v];
+    if (acc[0] == 0 && acc[1] == 0 && acc[2] == 0) touched.push_back(v);
+    for (int ch = 0; ch < 3; ++ch) acc[ch] += l.w[c] * rad_times_omega[ch];
+  }
+}
+
+}  // namespace
+
+LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map, const MapLight& how) {
+  if (how.projection == Projection::angular && map.width != map.height)
+    throw Error("", "map", "an angular map must be square, this one is " + std::to_string(map.width) + "x" +
+                               std::to_string(map.height));
+  const int n = static_cast<int>(loc.triangulation().dirs.size());
+  const int rows_per_block = 4;
+  const int nblocks = (map.height + rows_per_block - 1) / rows_per_block;
+  std::vector<Block> blocks(nblocks);
+  const double cr = std::cos(how.rotate_rad), sr = std::sin(how.rotate_rad);
+#pragma omp parallel
+  {
+    std::vector<Rgb> dense(n, Rgb{{0, 0, 0}});
+    std::vector<int> touched;
+#pragma omp for schedule(dynamic, 1)
+    for (int b = 0; b < nblocks; ++b) {
+      Block& out = blocks[b];
+      touched.clear();
+      for (int y = b * rows_per_block; y < std::min(map.height, (b + 1) * rows_per_block); ++y) {
+        for (int x = 0; x < map.width; ++x) {
+          TexelPart parts[2];
+          const int np = texel_parts(map, how, x, y, parts);
+          const float* px = map.at(x, y);
+          for (int p = 0; p < np; ++p) {
+            const Vec3& m = parts[p].dir;
+            const Vec3 d(cr * m.x() - sr * m.y(), sr * m.x() + cr * m.y(), m.z());
+            Rgb lw;
+            for (int c = 0; c < 3; ++c) lw[c] = how.scale * px[c] * parts[p].solid_angle;
+            if (d.z() < 0) {
+              for (int c = 0; c < 3; ++c) out.dropped[c] += lw[c];
+              continue;
+            }
+            out.solid_angle_upper += parts[p].solid_angle;
+            for (int c = 0; c < 3; ++c) out.upper[c] += lw[c];
+            if (lw[0] == 0 && lw[1] == 0 && lw[2] == 0) continue;
+            ++out.texels;
+            add_lambda(lambda_at(loc, d, scheme), lw, dense, touched);
+          }
+        }
+      }
+      std::sort(touched.begin(), touched.end());
+      out.k.reserve(touched.size());
+      for (int v : touched) out.k.emplace_back(v, dense[v]), dense[v] = Rgb{{0, 0, 0}};
+    }
+  }
+  LightWeights lw;
+  lw.k.assign(n, Rgb{{0, 0, 0}});
+  for (const Block& b : blocks) {
+    for (const auto& [v, k] : b.k)
+      for (int c = 0; c < 3; ++c) lw.k[v][c] += k[c];
+    for (int c = 0; c < 3; ++c) lw.upper[c] += b.upper[c], lw.dropped[c] += b.dropped[c];
+    lw.solid_angle_upper += b.solid_angle_upper;
+    lw.texels += b.texels;
+  }
+  return lw;
+}
+
+LightWeights weights_for_lights(const Locator& loc, Scheme scheme, const std::vector<DirectionalLight>& lights) {
+  const int n = static_cast<int>(loc.triangulation().dirs.size());
+  LightWeights lw;
+  lw.k.assign(n, Rgb{{0, 0, 0}});
+  std::vector<int> touched;
+  for (const auto& l : lights) {
+    if (l.dir.z() < 0) {
+      for (int c = 0; c < 3; ++c) lw.dropped[c] += l.rgb[c];
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) lw.upper[c] += l.rgb[c];
+    ++lw.texels;
+    add_lambda(lambda_at(loc, l.dir, scheme), l.rgb, lw.k, touched);
+  }
+  return lw;
+}
+
+}  // namespace rf
