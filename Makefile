@@ -39,6 +39,7 @@ bin/%: build/tools/%/main.o $(LIB)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
+build/lib/core/core_test.o: CPPFLAGS += -DRF_SOURCE_DIR='"$(CURDIR)"'
 build/unit-tests: $(TEST_SRCS:%.cpp=build/%.o) $(LIB)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) -lgtest -lgtest_main -pthread
 

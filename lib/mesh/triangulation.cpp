@@ -80,13 +80,13 @@ Triangulation triangulate(const std::vector<int>& ids, const std::vector<Vec3>& 
   try {
     qh.runQhull("", 3, n + 1, coords.data(), "Qt");
   } catch (const std::exception& e) {
-    std::string msg = e.what();
+    const std::string msg = std::string(e.what()) + " " + qh_err.str();
     if (msg.find("flat") != std::string::npos || msg.find("coplanar") != std::string::npos ||
         msg.find("dimension") != std::string::npos)
       throw Error("", "directions",
                   "the directions and the guardian below the horizon lie in one plane (e.g. all on one great "
                   "circle through the zenith): they span no cap of the hemisphere");
-    throw Error("", "directions", "Qhull failed: " + msg.substr(0, msg.find('\n')));
+    throw Error("", "directions", "Qhull failed: " + std::string(e.what()).substr(0, std::string(e.what()).find('\n')));
   }
 
   // Qhull does not keep points it cannot separate from a facet: each must be a vertex.

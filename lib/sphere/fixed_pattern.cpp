@@ -252,3 +252,17 @@ Pattern fixed_pattern(const PatternOptions& opt) {
 }
 
 }  // namespace rf
+
+namespace rf {
+std::vector<Vec3> spiral_hemisphere(int n) {
+  std::vector<Vec3> out;
+  out.reserve(n);
+  const double golden = M_PI * (3 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - (i + 0.5) / n;
+    const double r = std::sqrt(std::max(0.0, 1 - z * z));
+    out.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+  }
+  return out;
+}
+}  // namespace rf

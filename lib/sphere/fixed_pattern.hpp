@@ -44,3 +44,9 @@ double coulomb_energy(const std::vector<Vec3>& points);
 void nearest_neighbour_angles(const std::vector<Vec3>& dirs, double* min_rad, double* mean_rad);
 
 }  // namespace rf
+
+namespace rf {
+// n directions on the golden-angle spiral over the upper hemisphere (equal-area rings; z from 1 - 1/(2n) down to
+// 1/(2n)): a fast, nearly even set for tests and benchmarks where the charges' equilibrium is not the point.
+std::vector<Vec3> spiral_hemisphere(int n);
+}  // namespace rf

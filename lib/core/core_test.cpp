@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <dirent.h>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/manifest.hpp"
+
+namespace rf {
+namespace {
+
+std::string tmpdir() {
+  char t[] = "/tmp/rf-core-XXXXXX";
+  return std::string(mkdtemp(t));
+}
+
+int entries(const std::string& dir) {
+  int n = 0;
+  DIR* d = opendir(dir.c_str());
+  while (dirent* e = readdir(d)) {
+    const std::string name = e->d_name;
+    n += name != "." && name != "..";  // temporaries start with a dot: count them
+  }
+  closedir(d);
+  return n;
+}
+
+TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
+  const std::string dir = tmpdir(), p = dir + "/out.json";
+  write_text(p, "old\n");
+  EXPECT_THROW(write_atomic(p, [](const std::string& tmp) {
+                 write_text(tmp, "half");
+                 throw Error(tmp, "", "killed mid-write");
+               }),
+               Error);
+  EXPECT_EQ(read_text(p), "old\n");
+  EXPECT_EQ(entries(dir), 1);  // the temporary is gone
+  write_text(p, "new\n");
+  EXPECT_EQ(read_text(p), "new\n");
+  EXPECT_EQ(entries(dir), 1);
+}
+
+TEST(AtomicWrite, MissingFolderIsAnErrorNamingTheTarget) {
+  try {
+    write_text("/nonexistent-folder/x.json", "x");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "/nonexistent-folder/x.json");
+  }
+}
+
+TEST(Manifest, ValidationNamesTheFieldPath) {
+  setenv("RF_SCHEMA_DIR", RF_SOURCE_DIR "/schemas", 1);
+  json doc = {{"schema", "rf/set/1"}, {"convention", "rf-zup"}, {"iteration", 0},
+              {"directions", {{{"id", 0}, {"theta_rad", 0.1}, {"phi_rad", 0.2}}, {{"id", 1}, {"theta_rad", "x"}, {"phi_rad", 0}}}}};
+  try {
+    validate(doc, "set");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.field(), "directions[1].theta_rad") << e.what();
+  }
+  doc["directions"][1]["theta_rad"] = 0.5;
+  EXPECT_NO_THROW(validate(doc, "set"));
+  const std::string dir = tmpdir();
+  write_manifest(dir + "/s.json", doc, "set");
+  EXPECT_EQ(read_manifest(dir + "/s.json", "set"), doc);
+  doc["schema"] = "rf/tri/1";
+  write_text(dir + "/wrong.json", doc.dump());
+  try {
+    read_manifest(dir + "/wrong.json", "set");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), dir + "/wrong.json: schema: is \"rf/tri/1\"; expected rf/set/1");
+  }
+}
+
+}  // namespace
+}  // namespace rf
