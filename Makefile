@@ -43,6 +43,9 @@ build/lib/core/core_test.o: CPPFLAGS += -DRF_SOURCE_DIR='"$(CURDIR)"'
 build/unit-tests: $(TEST_SRCS:%.cpp=build/%.o) $(LIB)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) -lgtest -lgtest_main -pthread
 
+build/make-test-exr: build/tests/tools/make_test_exr.o $(LIB)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
 build/bench-geometry: build/tests/bench/bench_geometry.o $(LIB)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
@@ -53,7 +56,7 @@ deps:
 test: deps
 	$(MAKE) --no-print-directory test-run
 
-test-run: all build/unit-tests
+test-run: all build/unit-tests build/make-test-exr
 	build/unit-tests --gtest_brief=1
 	bats --formatter tap tests tools | tee build/bats.tap | grep -v '^ok ' || true
 	@tests/bats-summary build/bats.tap

@@ -90,8 +90,10 @@ json read_manifest(const std::string& path, const std::vector<std::string>& kind
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(path, "", std::string("malformed JSON: ") + e.what());
+  } catch (const json::exception& e) {
+    std::string what = e.what();  // drop nlohmann's "[json.exception.parse_error.101] " prefix
+    if (auto p = what.find("] "); what.rfind("[json.exception", 0) == 0 && p != std::string::npos) what = what.substr(p + 2);
+    throw Error(path, "", "malformed JSON: " + what);
   }
   std::string accepted;
   for (const auto& k : kinds) accepted += (accepted.empty() ? "" : " or ") + schema_id(k);

@@ -1,0 +1,56 @@
+#!/usr/bin/env bats
+# fixed-pattern from the outside: usage, output checked by triangulate and by known Thomson minima.
+bats_require_minimum_version 1.5.0
+load helpers
+
+@test "fixed-pattern: no arguments prints usage and exits 2" {
+  run --separate-stderr fixed-pattern
+  [ "$status" -eq 2 ]
+  [[ "$stderr" == *"Usage: fixed-pattern"* ]]
+}
+
+@test "fixed-pattern: --help and --version exit 0 on stdout" {
+  run fixed-pattern --help
+  [ "$status" -eq 0 ]
+  [[ "$output" == *"--mode"* ]]
+  run fixed-pattern --version
+  [ "$status" -eq 0 ]
+  [[ "$output" == "fixed-pattern (rf toolkit) "* ]]
+}
+
+@test "fixed-pattern: exactly N above the horizon, stats agree with the triangulation" {
+  fixed-pattern -n 100 -o set.json
+  [ "$(jq '.directions | length' set.json)" -eq 100 ]
+  [ "$(jq '[.directions[].id] | unique | length' set.json)" -eq 100 ]
+  jq -e 'all(.directions[]; .theta_rad < 1.5707963267948966)' set.json
+  jq -e '.pattern.charges == 200 and .pattern.min_nn_rad <= .pattern.mean_nn_rad' set.json
+  # The nearest neighbour of a direction is always a Delaunay neighbour: the shortest edge is the minimum.
+  triangulate set.json -o tri.json
+  close "$(jq .stats.min_edge_rad tri.json)" "$(jq .pattern.min_nn_rad set.json)" 1e-12
+}
+
+@test "fixed-pattern: the paper's sphere mode reaches the Thomson minimum for 100 charges" {
+  fixed-pattern -n 50 --mode sphere --charges 100 -o set.json
+  # Best known minimum (Wales' Cambridge Cluster Database) 4448.350634331; 1e-4 relative.
+  close "$(jq .pattern.energy set.json)" 4448.350634331 1e-4
+  n=$(jq '.directions | length' set.json)
+  [ "$n" -gt 35 ] && [ "$n" -lt 65 ]  # about half of the charges are above the horizon
+}
+
+@test "fixed-pattern: byte-identical for a seed, with one thread or two" {
+  RF_THREADS=1 fixed-pattern -n 300 --seed 5 > a.json
+  RF_THREADS=2 fixed-pattern -n 300 --seed 5 > b.json
+  cmp a.json b.json
+  fixed-pattern -n 300 --seed 6 > c.json
+  ! cmp -s <(jq .directions a.json) <(jq .directions c.json)
+}
+
+@test "fixed-pattern: bad count and unwritable output: one line, no file" {
+  run --separate-stderr fixed-pattern -n 1 -o set.json
+  [ "$status" -eq 2 ]
+  [[ "$stderr" == "fixed-pattern: --count: "* ]]
+  [ ! -e set.json ]
+  run --separate-stderr fixed-pattern -n 10 -o missing/set.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error fixed-pattern missing/set.json "temporary"
+}

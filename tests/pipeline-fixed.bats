@@ -1,0 +1,44 @@
+#!/usr/bin/env bats
+# pipelines/fixed.mk: a session from scratch, a no-op re-run, and a run killed mid-way that resumes to the same bytes.
+bats_require_minimum_version 1.5.0
+load helpers
+
+fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" "$@"; }
+
+@test "fixed.mk: builds a session, prints its summary, and a re-run does nothing" {
+  run fixed SESSION=s N=64 summary
+  [ "$status" -eq 0 ]
+  [[ "$output" == *"pattern    64 directions"* ]]
+  [[ "$output" == *"weights    studio.exr"* ]]
+  for f in iter/000/set.json iter/000/tri.json light/studio.json maps/studio.exr; do [ -s "s/$f" ]; done
+  jq -e '.set == "iter/000/set.json"' s/iter/000/tri.json  # paths are relative to the session
+  run fixed SESSION=s N=64
+  [[ "$output" == *"Nothing to be done"* ]]
+}
+
+@test "fixed.mk: a lost step is redone alone and the result is byte-identical" {
+  fixed SESSION=a N=64 >/dev/null 2>&1
+  cp -r a ref
+  rm a/light/studio.json
+  run fixed SESSION=a N=64
+  [[ "$output" != *"fixed-pattern"* && "$output" != *"triangulate"* ]]  # only the weights were redone
+  [[ "$output" == *"bin/weights"* ]]
+  diff -r a ref
+  rm a/iter/000/tri.json a/light/studio.json
+  run fixed SESSION=a N=64
+  [[ "$output" != *"fixed-pattern"* && "$output" == *"triangulate"* ]]
+  diff -r a ref
+}
+
+@test "fixed.mk: killed while running, a re-run resumes and ends identical to an uninterrupted run" {
+  fixed SESSION=ref N=1025 >/dev/null 2>&1
+  for delay in 0.2 0.6 1.0; do
+    rm -rf k
+    (fixed SESSION=k N=1025 >/dev/null 2>&1 &
+     pid=$!; sleep "$delay"; pkill -KILL -P "$pid" || true; kill -KILL "$pid" 2>/dev/null || true; wait) || true
+    # nothing half-written: every manifest present parses
+    for f in $(find k -name '*.json' 2>/dev/null); do jq -e . "$f" >/dev/null; done
+    fixed SESSION=k N=1025 >/dev/null 2>&1
+    diff -r --exclude='.*.tmp.*' k ref  # a temporary left by the kill is harmless: it is never read
+  done
+}
