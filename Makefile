@@ -65,7 +65,11 @@ bench: deps
 	$(MAKE) --no-print-directory bench-run
 
 bench-run: all build/bench-geometry
-	build/bench-geometry
+	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
+
+# make bench-quick: the same without the 10,000-direction pattern (about 5 minutes on its own)
+bench-quick: deps
+	$(MAKE) --no-print-directory bench-run BENCH_MODE=quick
 
 DEMO_SESSION ?= demo-session
 demo: deps
@@ -75,5 +79,5 @@ demo: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run demo clean
+.PHONY: all deps test test-run bench bench-run bench-quick demo clean
 -include $(shell find build -name '*.d' 2>/dev/null)
