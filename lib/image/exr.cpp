@@ -7,6 +7,7 @@
 #include <ImfOutputFile.h>
 #include <ImfTestFile.h>
 #include <ImfThreading.h>
+#include <ImfStringAttribute.h>
 #include <half.h>
 
 #include <cmath>
@@ -41,6 +42,11 @@ Image read_exr(const std::string& path) {
       fb.insert(has_rgb ? names[c] : "Y", Imf::Slice::Make(Imf::FLOAT, img.rgb.data() + c, dw, xs, ys));
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
+    for (auto it = file.header().begin(); it != file.header().end(); ++it) {
+      const std::string name = it.name();
+      if (name.rfind("rf:", 0) != 0) continue;
+      if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) img.attrs[name.substr(3)] = a->value();
+    }
     return img;
   } catch (const Error&) {
     throw;
@@ -59,6 +65,7 @@ void write_exr(const std::string& path, const Image& img, PixelFormat format) {
       header.channels().insert("R", Imf::Channel(pt));
       header.channels().insert("G", Imf::Channel(pt));
       header.channels().insert("B", Imf::Channel(pt));
+      for (const auto& [k, v] : img.attrs) header.insert("rf:" + k, Imf::StringAttribute(v));
       Imf::OutputFile file(tmp.c_str(), header);
       Imf::FrameBuffer fb;
       const Imath::Box2i dw = header.dataWindow();

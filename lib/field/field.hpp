@@ -1,0 +1,40 @@
+// The captured reflectance field: images/<id>.exr by direction id, summed with weights (relighting, Eq. 4) and
+// compared against references (the error of section 8.3.1).
+#pragma once
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "image/exr.hpp"
+
+namespace rf {
+
+// <dir>/<id>.exr
+std::string image_path(const std::string& dir, int id);
+
+// Reads an image of the field and checks it: finite pixels, and (when `like` is given) the same size and kernel.
+Image read_field_image(const std::string& path, const Image* like = nullptr);
+
+struct WeightedImage {
+  std::string path;
+  std::array<double, 3> k;
+};
+
+// I = sum_i k_i I_i per channel, accumulated in double in list order (so the result does not depend on the number
+// of threads). Images are read `threads` at a time in parallel and dropped once added: peak memory is the
+// accumulator plus `threads` images. Terms with k = 0 are not read.
+Image weighted_sum(const std::vector<WeightedImage>& terms, int threads,
+                   const std::function<void(size_t done, size_t total)>& progress = {});
+
+struct Roi {
+  int x = 0, y = 0, w = 0, h = 0;  // w = 0: the whole image
+};
+// Crop to roi, then average k x k boxes (a partial box at the edge is dropped), as the paper did before comparing.
+Image crop_and_box(const Image& img, const Roi& roi, int box, const std::string& path);
+
+// Sum of squared differences over pixels and channels.
+double sse(const Image& a, const Image& b);
+double sum_squares(const Image& a);
+
+}  // namespace rf

@@ -1,0 +1,82 @@
+// rig-render: the virtual rig's camera image for one light direction, or for every direction of a set.
+#include <unistd.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/tool.hpp"
+#include "rig/scene.hpp"
+#include "sphere/direction_set.hpp"
+
+namespace {
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  rf::Tool tool("rig-render", "Render the virtual light stage: a scene lit by an extended light (unit source power).");
+  std::string scene_name = "bottle", kernel_name = "narrow", set_path, out = "", out_dir;
+  double theta_deg = -1, phi_deg = 0;
+  int id = -1;
+  rf::RenderOptions opt;
+  bool half = false;
+  tool.app.add_option("--scene", scene_name, "bottle, board, figure, mirror-sphere, diffuse-sphere, empty")
+      ->check(CLI::IsMember(rf::scene_names()))->capture_default_str();
+  tool.app.add_option("--kernel", kernel_name, "light kernel: narrow or wide")
+      ->check(CLI::IsMember({"narrow", "wide"}))->capture_default_str();
+  tool.app.add_option("--theta-deg", theta_deg, "light direction: angle from the zenith");
+  tool.app.add_option("--phi-deg", phi_deg, "light direction: azimuth")->capture_default_str();
+  tool.app.add_option("--set", set_path, "render the directions of this set (rf/set/1)");
+  tool.app.add_option("--id", id, "with --set: only this id");
+  tool.app.add_option("--out-dir", out_dir, "with --set: write <dir>/<id>.exr, skipping those already there");
+  tool.app.add_option("-o,--output", out, "image to write (one direction)");
+  tool.app.add_option("--width", opt.width, "pixels")->capture_default_str()->check(CLI::Range(1, 16384));
+  tool.app.add_option("--height", opt.height, "pixels")->capture_default_str()->check(CLI::Range(1, 16384));
+  tool.app.add_option("--kernel-rings", opt.kernel_rings, "quadrature rings over the light's extent")
+      ->capture_default_str()->check(CLI::Range(1, 64));
+  tool.app.add_flag("--half", half, "write half floats (default: float)");
+  return tool.run(argc, argv, [&] {
+    const rf::Scene scene = rf::make_scene(scene_name);
+    const rf::Kernel kernel = rf::builtin_kernel(kernel_name);
+    const rf::Camera cam;
+    const auto format = half ? rf::PixelFormat::half : rf::PixelFormat::float32;
+    auto render_one = [&](const rf::Vec3& d, int the_id, const std::string& path) {
+      if (d.z() < -1e-12)
+        throw rf::Error("", "direction", "theta " + num(rf::theta_of(d) * 180 / M_PI) + "° is below the horizon");
+      rf::Image img = rf::render(scene, cam, kernel, d, opt);
+      img.attrs = {{"scene", scene_name}, {"kernel", kernel_name}, {"theta_rad", num(rf::theta_of(d))},
+                   {"phi_rad", num(rf::phi_of(d))}, {"convention", "rf-zup"}};
+      if (the_id >= 0) img.attrs["id"] = std::to_string(the_id);
+      rf::write_exr(path, img, format);
+    };
+    if (set_path.empty()) {
+      if (theta_deg < 0 || out.empty()) throw rf::Error("", "", "give --theta-deg and -o, or --set");
+      render_one(rf::dir_from_theta_phi(theta_deg * M_PI / 180, phi_deg * M_PI / 180), -1, out);
+      return;
+    }
+    const rf::DirectionSet set = rf::read_set(set_path);
+    if (id >= 0) {
+      for (size_t i = 0; i < set.ids.size(); ++i)
+        if (set.ids[i] == id) {
+          const std::string path = !out.empty() ? out : out_dir + "/" + std::to_string(id) + ".exr";
+          rf::with_file(set_path, [&] { render_one(set.dirs[i], id, path); });
+          return;
+        }
+      throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
+    }
+    if (out_dir.empty()) throw rf::Error("", "", "--set without --id needs --out-dir");
+    const bool progress = isatty(2);
+    for (size_t i = 0; i < set.ids.size(); ++i) {
+      const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
+      if (!rf::file_exists(path)) rf::with_file(set_path, [&] { render_one(set.dirs[i], set.ids[i], path); });
+      if (progress) std::fprintf(stderr, "\rrig-render: %zu / %zu", i + 1, set.ids.size());
+    }
+    if (progress) std::fprintf(stderr, "\n");
+  });
+}
