@@ -3,14 +3,17 @@
 bats_require_minimum_version 1.5.0
 load helpers
 
-fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" "$@"; }
+fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGHT=24 REF_N=150 "$@"; }
 
 @test "fixed.mk: builds a session, prints its summary, and a re-run does nothing" {
   run fixed SESSION=s N=64 summary
   [ "$status" -eq 0 ]
   [[ "$output" == *"pattern    64 directions"* ]]
   [[ "$output" == *"weights    studio.exr"* ]]
-  for f in iter/000/set.json iter/000/tri.json light/studio.json maps/studio.exr; do [ -s "s/$f" ]; done
+  [[ "$output" == *"error      against 150 reference directions"* ]]
+  for f in iter/000/set.json iter/000/tri.json iter/000/capture.json light/studio.json maps/studio.exr \
+           renders/studio.exr eval/ref.json ref/capture.json; do [ -s "s/$f" ]; done
+  [ "$(ls s/images | wc -l)" -eq 64 ]
   jq -e '.set == "iter/000/set.json"' s/iter/000/tri.json  # paths are relative to the session
   run fixed SESSION=s N=64
   [[ "$output" == *"Nothing to be done"* ]]
@@ -21,24 +24,24 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" "$@"; }
   cp -r a ref
   rm a/light/studio.json
   run fixed SESSION=a N=64
-  [[ "$output" != *"fixed-pattern"* && "$output" != *"triangulate"* ]]  # only the weights were redone
-  [[ "$output" == *"bin/weights"* ]]
+  [[ "$output" != *"fixed-pattern"* && "$output" != *"triangulate"* && "$output" != *"rig-render"* ]]
+  [[ "$output" == *"bin/weights"* && "$output" == *"bin/relight"* ]]  # only the weights and what needs them
   diff -r a ref
-  rm a/iter/000/tri.json a/light/studio.json
+  rm a/images/7.exr a/iter/000/capture.json
   run fixed SESSION=a N=64
-  [[ "$output" != *"fixed-pattern"* && "$output" == *"triangulate"* ]]
+  [[ "$output" == *"rig-render"* && "$output" != *"fixed-pattern"* ]]  # the capture re-takes the lost image
   diff -r a ref
 }
 
 @test "fixed.mk: killed while running, a re-run resumes and ends identical to an uninterrupted run" {
-  fixed SESSION=ref N=1025 >/dev/null 2>&1
-  for delay in 0.2 0.6 1.0; do
+  fixed SESSION=ref N=600 >/dev/null 2>&1
+  for delay in 0.2 0.5 0.9 1.3; do
     rm -rf k
-    (fixed SESSION=k N=1025 >/dev/null 2>&1 &
+    (fixed SESSION=k N=600 >/dev/null 2>&1 &
      pid=$!; sleep "$delay"; pkill -KILL -P "$pid" || true; kill -KILL "$pid" 2>/dev/null || true; wait) || true
     # nothing half-written: every manifest present parses
     for f in $(find k -name '*.json' 2>/dev/null); do jq -e . "$f" >/dev/null; done
-    fixed SESSION=k N=1025 >/dev/null 2>&1
+    fixed SESSION=k N=600 >/dev/null 2>&1
     diff -r --exclude='.*.tmp.*' k ref  # a temporary left by the kill is harmless: it is never read
   done
 }

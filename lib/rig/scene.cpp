@@ -137,8 +137,11 @@ Scene make_scene(const std::string& name) {
     // reflectance field is anisotropic (highlights move along the axis slowly, around it quickly).
     s.materials = {floor, {Vec3(0.55, 0.06, 0.05), Vec3(0.05, 0.05, 0.05), 0.03, false},
                    {Vec3(0.05, 0.30, 0.08), Vec3(0.05, 0.05, 0.05), 0.03, false}};
+    // Body, a domed shoulder (a sphere whose lower half hides in the body: its normals cover the upper
+    // hemisphere, so every light direction puts a highlight on it), and the neck.
     s.prims = {box(Vec3(0, 0, -0.95), Vec3(1.2, 1.2, 0.15), 0), cylinder(Vec3(0, 0, -0.8), 0.38, 0.95, 1),
-               cylinder(Vec3(0, 0, 0.15), 0.38, 0.25, 2), cylinder(Vec3(0, 0, 0.4), 0.13, 0.45, 2)};
+               cylinder(Vec3(0, 0, 0.15), 0.38, 0.1, 2), sphere(Vec3(0, 0, 0.25), 0.38, 2),
+               cylinder(Vec3(0, 0, 0.5), 0.12, 0.4, 2)};
   } else if (name == "board") {
     // A circuit board: diffuse green, metal strips and plastic parts, pins and fins that cast shadows.
     s.materials = {{Vec3(0.06, 0.25, 0.08), Vec3(0.02, 0.02, 0.02), 0.3, false},   // board

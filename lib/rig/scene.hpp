@@ -38,7 +38,7 @@ const std::vector<std::string>& scene_names();
 struct Camera {
   // Looks at the origin from direction `to_camera` (orthographic), image up toward +z; half_extent: half the image
   // side in scene units.
-  Vec3 to_camera = Vec3(1, 0, 0.45).normalized();
+  Vec3 to_camera = Vec3(1, 0, 0.2).normalized();  // about 11 degrees above the horizon
   double half_extent = 1.15;
 };
 

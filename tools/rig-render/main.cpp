@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/manifest.hpp"
 #include "core/tool.hpp"
 #include "rig/scene.hpp"
 #include "sphere/direction_set.hpp"
@@ -21,11 +22,11 @@ std::string num(double v) {
 
 int main(int argc, char** argv) {
   rf::Tool tool("rig-render", "Render the virtual light stage: a scene lit by an extended light (unit source power).");
-  std::string scene_name = "bottle", kernel_name = "narrow", set_path, out = "", out_dir;
+  std::string scene_name = "bottle", kernel_name = "narrow", set_path, out = "", out_dir, record;
   double theta_deg = -1, phi_deg = 0;
   int id = -1;
   rf::RenderOptions opt;
-  bool half = false;
+  bool half = false, quiet = false;
   tool.app.add_option("--scene", scene_name, "bottle, board, figure, mirror-sphere, diffuse-sphere, empty")
       ->check(CLI::IsMember(rf::scene_names()))->capture_default_str();
   tool.app.add_option("--kernel", kernel_name, "light kernel: narrow or wide")
@@ -40,7 +41,9 @@ int main(int argc, char** argv) {
   tool.app.add_option("--height", opt.height, "pixels")->capture_default_str()->check(CLI::Range(1, 16384));
   tool.app.add_option("--kernel-rings", opt.kernel_rings, "quadrature rings over the light's extent")
       ->capture_default_str()->check(CLI::Range(1, 64));
+  tool.app.add_option("--record", record, "with --set: write this capture manifest (rf/capture/1) once all are done");
   tool.app.add_flag("--half", half, "write half floats (default: float)");
+  tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
     const rf::Scene scene = rf::make_scene(scene_name);
     const rf::Kernel kernel = rf::builtin_kernel(kernel_name);
@@ -71,12 +74,21 @@ int main(int argc, char** argv) {
       throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
     }
     if (out_dir.empty()) throw rf::Error("", "", "--set without --id needs --out-dir");
-    const bool progress = isatty(2);
+    const bool progress = !quiet && isatty(2);
+    rf::json imgs = rf::json::array();
     for (size_t i = 0; i < set.ids.size(); ++i) {
       const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
       if (!rf::file_exists(path)) rf::with_file(set_path, [&] { render_one(set.dirs[i], set.ids[i], path); });
+      imgs.push_back({{"id", set.ids[i]}, {"file", path}, {"theta_rad", rf::theta_of(set.dirs[i])},
+                      {"phi_rad", rf::phi_of(set.dirs[i])}});
       if (progress) std::fprintf(stderr, "\rrig-render: %zu / %zu", i + 1, set.ids.size());
     }
     if (progress) std::fprintf(stderr, "\n");
+    if (!record.empty()) {
+      rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "sim:" + scene_name}, {"kernel", kernel_name},
+                   {"width", opt.width}, {"height", opt.height}, {"set", set_path}, {"images", imgs}};
+      doc["producer"] = rf::producer(tool.name(), tool.args(), {set_path});
+      rf::write_manifest(record, doc, "capture");
+    }
   });
 }

@@ -1,0 +1,121 @@
+// sse-eval: the error of a reflectance field against a dense reference set (paper section 8.3.1, Figs. 6-7), or of
+// one rendering against another in the same light.
+#include <unistd.h>
+
+#include <cstdio>
+#include <future>
+
+#include "core/error.hpp"
+#include "core/manifest.hpp"
+#include "core/tool.hpp"
+#include "field/field.hpp"
+#include "light/interpolation.hpp"
+#include "mesh/triangulation_io.hpp"
+#include "sphere/direction_set.hpp"
+
+int main(int argc, char** argv) {
+  rf::Tool tool("sse-eval", "Squared error of a field against reference images (per direction and in total), or of "
+                            "a rendering against a reference rendering.");
+  std::string tri_path, images = "images", ref_set, ref_images, render, against, out = "-", scheme_s = "solid-angle";
+  std::vector<int> roi_v;
+  int box = 1;
+  bool quiet = false;
+  tool.app.add_option("TRI", tri_path, "triangulation of the field (rf/tri/1)");
+  tool.app.add_option("--images", images, "folder of the field's images, <id>.exr")->capture_default_str();
+  tool.app.add_option("--reference", ref_set, "reference directions (rf/set/1)");
+  tool.app.add_option("--reference-images", ref_images, "folder of the reference images (default: beside the set, images/)");
+  tool.app.add_option("--render", render, "compare this rendering ...");
+  tool.app.add_option("--against", against, "... against this reference rendering");
+  tool.app.add_option("--roi", roi_v, "X,Y,W,H region compared (default: all)")->delimiter(',')->expected(4);
+  tool.app.add_option("--box", box, "average k x k boxes before comparing (the paper used 3 or 4)")
+      ->capture_default_str()->check(CLI::Range(1, 64));
+  tool.app.add_option("--scheme", scheme_s, "interpolation: solid-angle or planar")
+      ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
+  tool.app.add_option("-o,--output", out, "evaluation (rf/eval/1), - for stdout")->capture_default_str();
+  tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
+  return tool.run(argc, argv, [&] {
+    rf::Roi roi;
+    if (roi_v.size() == 4) roi = {roi_v[0], roi_v[1], roi_v[2], roi_v[3]};
+    rf::json doc{{"schema", rf::schema_id("eval")}, {"box", box}};
+    auto prep = [&](const std::string& path, const rf::Image* like) {
+      return rf::crop_and_box(rf::read_field_image(path, like), roi, box, path);
+    };
+    auto finish = [&](double total, double ref_ss, long pixels, const rf::Image& any) {
+      doc["total_sse"] = total;
+      doc["relative_sse"] = ref_ss > 0 ? rf::json(total / ref_ss) : rf::json(nullptr);
+      doc["pixels"] = pixels;
+      doc["roi"] = roi.w ? std::vector<int>{roi.x, roi.y, roi.w, roi.h} : std::vector<int>{0, 0, 0, 0};
+      if (ref_ss == 0) std::fprintf(stderr, "sse-eval: the references are all black: relative error undefined\n");
+      (void)any;
+    };
+    if (!render.empty() || !against.empty()) {
+      if (render.empty() || against.empty()) throw rf::Error("", "", "--render and --against go together");
+      const rf::Image b = prep(against, nullptr), a = rf::crop_and_box(rf::read_field_image(render), roi, box, render);
+      if (a.width != b.width || a.height != b.height) throw rf::Error(render, "", "differs in size from " + against);
+      doc["mode"] = "images";
+      finish(rf::sse(a, b), rf::sum_squares(b), static_cast<long>(a.width) * a.height, a);
+      doc["producer"] = rf::producer(tool.name(), tool.args(), {render, against});
+      rf::write_manifest(out, doc, "eval");
+      return;
+    }
+    if (tri_path.empty() || ref_set.empty()) throw rf::Error("", "", "give TRI and --reference (or --render and --against)");
+    if (ref_images.empty()) {
+      const auto slash = ref_set.find_last_of('/');
+      ref_images = (slash == std::string::npos ? std::string(".") : ref_set.substr(0, slash)) + "/images";
+    }
+    const rf::Triangulation t = rf::read_tri(tri_path);
+    const rf::Locator loc(t);
+    const rf::Scheme scheme = rf::parse_scheme(scheme_s);
+    const rf::DirectionSet refs = rf::read_set(ref_set);
+    // The field, cropped and filtered, held in memory; references are streamed. Every image, field or reference,
+    // must have the size and kernel of the field's first.
+    rf::Image like = rf::read_field_image(rf::image_path(images, t.ids[0]));
+    like.rgb.clear();
+    std::vector<rf::Image> field(t.ids.size());
+    for (size_t i = 0; i < t.ids.size(); ++i) field[i] = prep(rf::image_path(images, t.ids[i]), &like);
+    const rf::Image& first = field[0];
+    const size_t nref = refs.ids.size();
+    std::vector<double> errs(nref), ref_ss(nref);
+    const int threads = rf::thread_count();
+    const bool progress = !quiet && isatty(2);
+    rf::set_exr_threads(0);
+    for (size_t start = 0; start < nref; start += threads) {
+      std::vector<std::future<void>> jobs;
+      for (size_t r = start; r < std::min(nref, start + threads); ++r)
+        jobs.push_back(std::async(std::launch::async, [&, r] {
+          const std::string path = rf::image_path(ref_images, refs.ids[r]);
+          const rf::Image ref = prep(path, &like);
+          const rf::Lambda l = rf::lambda_at(loc, refs.dirs[r], scheme);
+          rf::Image pred = ref;
+          for (size_t i = 0; i < pred.rgb.size(); ++i) {
+            double v = 0;
+            for (int c = 0; c < 3; ++c)
+              if (l.v[c] >= 0) v += l.w[c] * field[l.v[c]].rgb[i];
+            pred.rgb[i] = static_cast<float>(v);
+          }
+          errs[r] = rf::sse(pred, ref);
+          ref_ss[r] = rf::sum_squares(ref);
+        }));
+      for (auto& j : jobs) j.get();
+      if (progress) std::fprintf(stderr, "\rsse-eval: %zu / %zu references", std::min(nref, start + threads), nref);
+    }
+    if (progress) std::fprintf(stderr, "\n");
+    rf::json per = rf::json::array();
+    double total = 0, ss = 0, mx = 0;
+    for (size_t r = 0; r < nref; ++r) {
+      per.push_back({{"id", refs.ids[r]}, {"theta_rad", rf::theta_of(refs.dirs[r])}, {"phi_rad", rf::phi_of(refs.dirs[r])},
+                     {"sse", errs[r]}});
+      total += errs[r], ss += ref_ss[r], mx = std::max(mx, errs[r]);
+    }
+    doc["mode"] = "field";
+    doc["triangulation"] = tri_path;
+    doc["reference"] = ref_set;
+    doc["scheme"] = scheme_s;
+    doc["per_direction"] = per;
+    doc["max_sse"] = mx;
+    doc["references"] = nref;
+    finish(total, ss, static_cast<long>(first.width) * first.height, first);
+    doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path, ref_set});
+    rf::write_manifest(out, doc, "eval");
+  });
+}
