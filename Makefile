@@ -11,7 +11,7 @@ SHELL := bash
 .SECONDARY:
 
 VERSION := 0.1.0
-PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json
+PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg
 CXX ?= g++
 CXXFLAGS ?= -O2
 CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP

@@ -17,6 +17,9 @@ N ?= 256
 SEED ?= 1
 MODE ?= hemisphere
 SCENE ?= bottle
+# sim: the virtual rig renders SCENE; replay:PATH answers from a dense data set (a folder with set.json and images/,
+# or an RTI .lp file) with the nearest recorded direction.
+CAMERA ?= sim
 KERNEL ?= narrow
 WIDTH ?= 64
 HEIGHT ?= 64
@@ -47,10 +50,15 @@ $(SET):
 	cd $(SESSION) && $(BIN)/fixed-pattern -n $(N) --seed $(SEED) --mode $(MODE) --kernel $(KERNEL) -o $(call in_session,$@)
 
 # Capture: every image of the set, then the manifest (written last, so it means all images are there).
+# capture = $(call capture,set,image folder,manifest)
+ifeq ($(CAMERA),sim)
+capture = $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) -q --record $(3)
+else
+capture = $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
+endif
 $(CAPTURE): $(SET)
 	@mkdir -p $(SESSION)/images
-	cd $(SESSION) && $(BIN)/rig-render $(RENDER_FLAGS) --set $(call in_session,$<) --out-dir images -q \
-	  --record $(call in_session,$@)
+	cd $(SESSION) && $(call capture,$(call in_session,$<),images,$(call in_session,$@))
 
 $(TRI): $(SET)
 	cd $(SESSION) && $(BIN)/triangulate $(call in_session,$<) -o $(call in_session,$@)
@@ -75,8 +83,7 @@ $(REF_SET):
 
 $(REF_CAPTURE): $(REF_SET)
 	@mkdir -p $(SESSION)/ref/images
-	cd $(SESSION) && $(BIN)/rig-render $(RENDER_FLAGS) --set $(call in_session,$<) --out-dir ref/images -q \
-	  --record $(call in_session,$@)
+	cd $(SESSION) && $(call capture,$(call in_session,$<),ref/images,$(call in_session,$@))
 
 $(EVAL): $(TRI) $(CAPTURE) $(REF_CAPTURE)
 	@mkdir -p $(@D)

@@ -1,0 +1,65 @@
+// replay: the replay camera. Captures a set's directions from a dense data set (ours, or an RTI .lp capture):
+// each requested direction gets the image of the nearest recorded one, and the record says which was used.
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/manifest.hpp"
+#include "core/tool.hpp"
+#include "rig/replay.hpp"
+#include "sphere/direction_set.hpp"
+
+namespace {
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  rf::Tool tool("replay", "Replay camera: answer each direction of a set with the nearest image of a dense data set.");
+  std::string source, set_path, out_dir, record;
+  int id = -1;
+  tool.app.add_option("SOURCE", source, "dense data set: a folder with set.json and images/, or an RTI .lp file")
+      ->required();
+  tool.app.add_option("--set", set_path, "directions to capture (rf/set/1)")->required();
+  tool.app.add_option("--id", id, "only this id");
+  tool.app.add_option("--out-dir", out_dir, "write <dir>/<id>.exr (linear), skipping those already there")->required();
+  tool.app.add_option("--record", record, "capture manifest (rf/capture/1) to write once all are done");
+  return tool.run(argc, argv, [&] {
+    const rf::DenseSource src = rf::open_dense_source(source);
+    const rf::DirectionSet set = rf::read_set(set_path);
+    rf::json imgs = rf::json::array();
+    int width = 0, height = 0;
+    for (size_t i = 0; i < set.ids.size(); ++i) {
+      if (id >= 0 && set.ids[i] != id) continue;
+      const int k = rf::nearest(src, set.dirs[i]);
+      const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
+      if (!rf::file_exists(path) || !record.empty()) {
+        rf::Image img = rf::read_source_image(src, k);
+        width = img.width, height = img.height;
+        if (!rf::file_exists(path)) {
+          img.attrs["id"] = std::to_string(set.ids[i]);
+          img.attrs["kernel"] = src.kernel;
+          img.attrs["theta_rad"] = num(rf::theta_of(src.dirs[k]));
+          img.attrs["phi_rad"] = num(rf::phi_of(src.dirs[k]));
+          img.attrs["requested_theta_rad"] = num(rf::theta_of(set.dirs[i]));
+          img.attrs["requested_phi_rad"] = num(rf::phi_of(set.dirs[i]));
+          img.attrs["convention"] = src.convention;
+          rf::write_exr(path, img, rf::PixelFormat::float32);
+        }
+      }
+      imgs.push_back({{"id", set.ids[i]}, {"file", path}, {"theta_rad", rf::theta_of(src.dirs[k])},
+                      {"phi_rad", rf::phi_of(src.dirs[k])}, {"source_id", src.ids[k]},
+                      {"angle_to_request_rad", rf::angle_between(src.dirs[k], set.dirs[i])}});
+    }
+    if (imgs.empty()) throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
+    if (record.empty()) return;
+    rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "replay:" + source}, {"kernel", src.kernel},
+                 {"width", width}, {"height", height}, {"set", set_path}, {"images", imgs}};
+    doc["producer"] = rf::producer(tool.name(), tool.args(), {source, set_path});
+    rf::write_manifest(record, doc, "capture");
+  });
+}
