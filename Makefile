@@ -49,6 +49,9 @@ build/make-test-exr: build/tests/tools/make_test_exr.o $(LIB)
 build/bench-geometry: build/tests/bench/bench_geometry.o $(LIB)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
+build/bench-exr-read: build/tests/bench/bench_exr_read.o
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
 deps:
 	scripts/install-deps
 
@@ -62,10 +65,18 @@ test-run: all build/unit-tests build/make-test-exr
 	@tests/bats-summary build/bats.tap
 
 bench: deps
+	scripts/install-deps bench
 	$(MAKE) --no-print-directory bench-run
 
-bench-run: all build/bench-geometry
+bench-run: all build/bench-geometry build/bench-exr-read
 	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
+	tests/bench/bench-field.sh
+
+# the parts alone
+bench-geometry: deps
+	$(MAKE) --no-print-directory all build/bench-geometry && build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
+bench-field: deps
+	$(MAKE) --no-print-directory all build/bench-exr-read && tests/bench/bench-field.sh
 
 # make bench-quick: the same without the 10,000-direction pattern (about 5 minutes on its own)
 bench-quick: deps
@@ -79,5 +90,5 @@ demo: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick demo clean
+.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field demo clean
 -include $(shell find build -name '*.d' 2>/dev/null)
