@@ -45,3 +45,13 @@ load helpers
   [ "$status" -eq 1 ]
   assert_one_line_error rig-render set.json "has no id 77"
 }
+
+@test "rig-render: kernels are data: a kernel file renders, a bad one is named" {
+  rig-render --kernel "$ROOT/tests/data/kernel-spot.json" --theta-deg 30 --width 8 --height 8 -o k.exr
+  [ -s k.exr ]
+  echo '{"schema": "rf/kernel/1", "name": "x", "profile": [[0, 1], [0, 1]]}' > bad.json
+  run --separate-stderr rig-render --kernel bad.json --theta-deg 30 -o x.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error rig-render bad.json "profile[1]: angles must increase"
+  [ ! -e x.exr ]
+}

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/manifest.hpp"
 
 namespace rf {
 
@@ -43,6 +44,23 @@ Kernel builtin_kernel(const std::string& name) {
   } else {
     throw Error("", "kernel", "is \"" + name + "\"; expected narrow or wide");
   }
+  return k;
+}
+
+Kernel load_kernel(const std::string& spec) {
+  if (spec.size() < 5 || spec.compare(spec.size() - 5, 5, ".json") != 0) return builtin_kernel(spec);
+  const json doc = read_manifest(spec, "kernel");
+  Kernel k;
+  k.name = doc["name"].get<std::string>();
+  for (size_t i = 0; i < doc["profile"].size(); ++i) {
+    const double a = doc["profile"][i][0].get<double>() * M_PI / 180, v = doc["profile"][i][1].get<double>();
+    const std::string f = "profile[" + std::to_string(i) + "]";
+    if (i == 0 && a != 0) throw Error(spec, f, "the profile must start at 0 degrees");
+    if (i > 0 && !(a > k.radius_rad.back())) throw Error(spec, f, "angles must increase");
+    if (a > M_PI / 2) throw Error(spec, f, "a kernel wider than 90 degrees is not a spotlight");
+    k.radius_rad.push_back(a), k.intensity.push_back(v);
+  }
+  if (k.intensity.front() <= 0) throw Error(spec, "profile[0]", "the centre must be lit");
   return k;
 }
 

@@ -20,6 +20,8 @@ struct Kernel {
 // "narrow": iris 30%, no frost: an ~8 degree cone (flat to 3 degrees from the centre, zero at 4.5), steep edge.
 // "wide": iris open with frost: raised cosine to 9 degrees (18 degrees across, half power at 4.5), smooth.
 Kernel builtin_kernel(const std::string& name);
+// A built-in name, or a kernel file (rf/kernel/1, a path ending in .json).
+Kernel load_kernel(const std::string& name_or_file);
 
 struct KernelSample {
   Vec3 dir;

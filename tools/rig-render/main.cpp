@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
   bool half = false, quiet = false;
   tool.app.add_option("--scene", scene_name, "bottle, board, figure, mirror-sphere, diffuse-sphere, empty")
       ->check(CLI::IsMember(rf::scene_names()))->capture_default_str();
-  tool.app.add_option("--kernel", kernel_name, "light kernel: narrow or wide")
-      ->check(CLI::IsMember({"narrow", "wide"}))->capture_default_str();
+  tool.app.add_option("--kernel", kernel_name, "light kernel: narrow, wide, or a kernel file (rf/kernel/1, .json)")
+      ->capture_default_str();
   tool.app.add_option("--theta-deg", theta_deg, "light direction: angle from the zenith");
   tool.app.add_option("--phi-deg", phi_deg, "light direction: azimuth")->capture_default_str();
   tool.app.add_option("--set", set_path, "render the directions of this set (rf/set/1)");
@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
   tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
     const rf::Scene scene = rf::make_scene(scene_name);
-    const rf::Kernel kernel = rf::builtin_kernel(kernel_name);
+    const rf::Kernel kernel = rf::load_kernel(kernel_name);
+    kernel_name = kernel.name;
     const rf::Camera cam;
     const auto format = half ? rf::PixelFormat::half : rf::PixelFormat::float32;
     auto render_one = [&](const rf::Vec3& d, int the_id, const std::string& path) {
