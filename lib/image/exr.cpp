@@ -11,6 +11,7 @@
 #include <half.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -18,6 +19,12 @@
 namespace rf {
 
 void set_exr_threads(int n) { Imf::setGlobalThreadCount(n); }
+
+std::string attr_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 Image read_exr(const std::string& path) {
   if (!file_exists(path)) throw Error(path, "", "no such file");

@@ -19,6 +19,8 @@ struct Image {
 enum class PixelFormat { half, float32 };
 
 void set_exr_threads(int n);
+// A double as an attribute string that reads back to the same value (17 significant digits).
+std::string attr_number(double v);
 Image read_exr(const std::string& path);
 void write_exr(const std::string& path, const Image& img, PixelFormat format);
 

@@ -1,4 +1,5 @@
 #include "light/interpolation.hpp"
+#include "mesh/mesh_checks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,15 +10,9 @@
 namespace rf {
 namespace {
 
-std::vector<int> iota_ids(size_t n) {
-  std::vector<int> ids(n);
-  for (size_t i = 0; i < n; ++i) ids[i] = static_cast<int>(i);
-  return ids;
-}
-
 struct Field {
   Triangulation t;
-  Field(const std::vector<Vec3>& d) : t(triangulate(iota_ids(d.size()), d)) {}
+  Field(const std::vector<Vec3>& d) : t(triangulate(sequential_ids(d.size()), d)) {}
 };
 
 const Triangulation& pattern256() {

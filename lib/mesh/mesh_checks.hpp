@@ -8,6 +8,13 @@
 
 namespace rf {
 
+// Ids 0 .. n-1 for a direction list.
+inline std::vector<int> sequential_ids(size_t n) {
+  std::vector<int> ids(n);
+  for (size_t i = 0; i < n; ++i) ids[i] = static_cast<int>(i);
+  return ids;
+}
+
 // Solid angle of the region enclosed by the boundary edges (the edges used by one triangle only), as a fan of
 // signed spherical triangles from the zenith: independent of the triangles' own areas.
 inline double boundary_enclosed_solid_angle(const Triangulation& t) {

@@ -10,13 +10,7 @@
 namespace rf {
 namespace {
 
-std::vector<int> iota_ids(size_t n) {
-  std::vector<int> ids(n);
-  for (size_t i = 0; i < n; ++i) ids[i] = static_cast<int>(i);
-  return ids;
-}
-
-Triangulation tri(const std::vector<Vec3>& d) { return triangulate(iota_ids(d.size()), d); }
+Triangulation tri(const std::vector<Vec3>& d) { return triangulate(sequential_ids(d.size()), d); }
 
 std::string error_of(const std::vector<Vec3>& d) {
   try {
@@ -133,7 +127,7 @@ TEST(Triangulate, RejectsDegenerateInput) {
 TEST(Triangulate, DeterministicOrderIndependentOfInputOrder) {
   auto d = spiral_hemisphere(200);
   const Triangulation a = tri(d);
-  std::vector<int> ids = iota_ids(d.size());
+  std::vector<int> ids = sequential_ids(d.size());
   std::reverse(d.begin(), d.end());
   std::reverse(ids.begin(), ids.end());
   const Triangulation b = triangulate(ids, d);

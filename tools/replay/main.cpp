@@ -1,6 +1,5 @@
 // replay: the replay camera. Captures a set's directions from a dense data set (ours, or an RTI .lp capture):
 // each requested direction gets the image of the nearest recorded one, and the record says which was used.
-#include <sstream>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -8,15 +7,6 @@
 #include "core/tool.hpp"
 #include "rig/replay.hpp"
 #include "sphere/direction_set.hpp"
-
-namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   rf::Tool tool("replay", "Replay camera: answer each direction of a set with the nearest image of a dense data set.");
@@ -43,10 +33,10 @@ int main(int argc, char** argv) {
         if (!rf::file_exists(path)) {
           img.attrs["id"] = std::to_string(set.ids[i]);
           img.attrs["kernel"] = src.kernel;
-          img.attrs["theta_rad"] = num(rf::theta_of(src.dirs[k]));
-          img.attrs["phi_rad"] = num(rf::phi_of(src.dirs[k]));
-          img.attrs["requested_theta_rad"] = num(rf::theta_of(set.dirs[i]));
-          img.attrs["requested_phi_rad"] = num(rf::phi_of(set.dirs[i]));
+          img.attrs["theta_rad"] = rf::attr_number(rf::theta_of(src.dirs[k]));
+          img.attrs["phi_rad"] = rf::attr_number(rf::phi_of(src.dirs[k]));
+          img.attrs["requested_theta_rad"] = rf::attr_number(rf::theta_of(set.dirs[i]));
+          img.attrs["requested_phi_rad"] = rf::attr_number(rf::phi_of(set.dirs[i]));
           img.attrs["convention"] = src.convention;
           rf::write_exr(path, img, rf::PixelFormat::float32);
         }

@@ -2,7 +2,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <sstream>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -10,15 +9,6 @@
 #include "core/tool.hpp"
 #include "rig/scene.hpp"
 #include "sphere/direction_set.hpp"
-
-namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   rf::Tool tool("rig-render", "Render the virtual light stage: a scene lit by an extended light (unit source power).");
@@ -52,10 +42,10 @@ int main(int argc, char** argv) {
     const auto format = half ? rf::PixelFormat::half : rf::PixelFormat::float32;
     auto render_one = [&](const rf::Vec3& d, int the_id, const std::string& path) {
       if (d.z() < -1e-12)
-        throw rf::Error("", "direction", "theta " + num(rf::theta_of(d) * 180 / M_PI) + "° is below the horizon");
+        throw rf::Error("", "direction", "theta " + std::to_string(rf::theta_of(d) * 180 / M_PI) + "° is below the horizon");
       rf::Image img = rf::render(scene, cam, kernel, d, opt);
-      img.attrs = {{"scene", scene_name}, {"kernel", kernel_name}, {"theta_rad", num(rf::theta_of(d))},
-                   {"phi_rad", num(rf::phi_of(d))}, {"convention", "rf-zup"}};
+      img.attrs = {{"scene", scene_name}, {"kernel", kernel_name}, {"theta_rad", rf::attr_number(rf::theta_of(d))},
+                   {"phi_rad", rf::attr_number(rf::phi_of(d))}, {"convention", "rf-zup"}};
       if (the_id >= 0) img.attrs["id"] = std::to_string(the_id);
       rf::write_exr(path, img, format);
     };
