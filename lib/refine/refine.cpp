@@ -1,0 +1,214 @@
+#include "refine/refine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <numeric>
+#include <set>
+
+#include "core/error.hpp"
+#include "core/tool.hpp"
+#include "refine/projection.hpp"
+
+namespace rf {
+
+json inner_to_json(const InnerProducts& p, const json& config) {
+  json pairs = json::array();
+  for (const auto& [k, v] : p) pairs.push_back(json::array({k.first, k.second, v}));
+  return json{{"schema", schema_id("inner")}, {"images", config}, {"pairs", pairs}};
+}
+
+InnerProducts inner_from_json(const json& doc, const json& config) {
+  InnerProducts p;
+  if (doc.value("images", json()) != config) return p;
+  for (const auto& e : doc["pairs"]) p[{e[0].get<int>(), e[1].get<int>()}] = e[2].get<double>();
+  return p;
+}
+
+namespace {
+
+double dot(const Image& a, const Image& b) {
+  double s = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) s += static_cast<double>(a.rgb[i]) * b.rgb[i];
+  return s;
+}
+
+}  // namespace
+
+RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
+                    const InnerProducts& cache, InnerProducts& inner, double previous_total, int previous_plateau) {
+  const int n = static_cast<int>(tri.ids.size());
+  if (tri.ids != set.ids) throw Error("", "triangulation", "is not the triangulation of this set (its ids differ)");
+  RefineResult r;
+  r.next = set;
+  r.next.iteration = set.iteration + 1;
+
+  // 1. The inner products each direction needs: all pairs within {i} and its one-ring.
+  std::set<std::pair<int, int>> needed;
+  for (int i = 0; i < n; ++i) {
+    std::vector<int> s = tri.one_rings[i];
+    s.push_back(i);
+    for (int a : s)
+      for (int b : s) {
+        const int ia = tri.ids[a], ib = tri.ids[b];
+        if (ia <= ib) needed.insert({ia, ib});
+      }
+  }
+  std::vector<std::pair<int, int>> missing;
+  for (const auto& p : needed) {
+    auto it = cache.find(p);
+    if (it != cache.end()) {
+      inner[p] = it->second;
+      ++r.pairs_reused;
+    } else {
+      missing.push_back(p);
+    }
+  }
+  r.pairs_computed = static_cast<long>(missing.size());
+  // 2. Read only the images the missing pairs involve (a few per new direction), in parallel.
+  if (!missing.empty()) {
+    std::set<int> ids;
+    for (const auto& [a, b] : missing) ids.insert(a), ids.insert(b);
+    std::vector<int> list(ids.begin(), ids.end());
+    std::map<int, Image> imgs;
+    const std::string first = image_path(opt.images, list[0]);
+    Image like = read_field_image(first);
+    like.rgb.clear();
+    const int threads = thread_count();
+    set_exr_threads(0);
+    for (size_t s = 0; s < list.size(); s += threads) {
+      std::vector<std::future<Image>> jobs;
+      for (size_t j = s; j < std::min(list.size(), s + threads); ++j)
+        jobs.push_back(std::async(std::launch::async, [&, j] {
+          const std::string p = image_path(opt.images, list[j]);
+          return crop_and_box(read_field_image(p, &like), opt.roi, opt.box, p);
+        }));
+      for (size_t j = s; j < std::min(list.size(), s + threads); ++j) imgs[list[j]] = jobs[j - s].get();
+    }
+    r.images_read = static_cast<int>(list.size());
+    std::vector<double> values(missing.size());
+    std::vector<std::future<void>> jobs;
+    for (int t = 0; t < threads; ++t)
+      jobs.push_back(std::async(std::launch::async, [&, t] {
+        for (size_t k = t; k < missing.size(); k += threads)
+          values[k] = dot(imgs.at(missing[k].first), imgs.at(missing[k].second));
+      }));
+    for (auto& j : jobs) j.get();
+    for (size_t k = 0; k < missing.size(); ++k) inner[missing[k]] = values[k];
+  }
+  auto ip = [&](int a, int b) { return inner.at({std::min(tri.ids[a], tri.ids[b]), std::max(tri.ids[a], tri.ids[b])}); };
+
+  // 3. Projection error of every direction onto its one-ring (Eq. 7).
+  r.error.resize(n), r.norm2.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& ring = tri.one_rings[i];
+    const int k = static_cast<int>(ring.size());
+    Eigen::MatrixXd G(k, k);
+    Eigen::VectorXd b(k);
+    for (int a = 0; a < k; ++a) {
+      b(a) = ip(ring[a], i);
+      for (int c = 0; c < k; ++c) G(a, c) = ip(ring[a], ring[c]);
+    }
+    r.norm2[i] = ip(i, i);
+    r.error[i] = projection_error(G, b, r.norm2[i]).error;
+    r.total_error += r.error[i];
+    r.total_norm2 += r.norm2[i];
+  }
+  // 4. Triangle error = the sum of its corners' errors (step 3).
+  const int nt = static_cast<int>(tri.tris.size());
+  r.tri_error.resize(nt), r.tri_relative.resize(nt);
+  for (int t = 0; t < nt; ++t) {
+    double e = 0, s = 0;
+    for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
+    r.tri_error[t] = e;
+    r.tri_relative[t] = s > 0 ? e / s : 0;
+  }
+
+  // 5. Stopping rules that need no insertion.
+  if (previous_total >= 0 && opt.plateau > 0) {
+    const bool flat = previous_total > 0 ? (previous_total - r.total_error) / previous_total < opt.plateau : true;
+    r.plateau_count = flat ? previous_plateau + 1 : 0;
+    if (r.plateau_count >= opt.patience) {
+      r.stop = "error plateau: the total error fell by less than " + std::to_string(opt.plateau) + " in " +
+               std::to_string(opt.patience) + " iterations in a row";
+      return r;
+    }
+  }
+  int room = opt.m;
+  if (opt.budget > 0) room = std::min(room, opt.budget - n);
+  if (room <= 0) {
+    r.stop = "budget of " + std::to_string(opt.budget) + " images reached";
+    return r;
+  }
+
+  // 6. The circumcentres of the worst triangles (step 4).
+  std::vector<int> order(nt);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return r.tri_error[a] > r.tri_error[b]; });
+  int next_id = set.ids.empty() ? 0 : *std::max_element(set.ids.begin(), set.ids.end()) + 1;
+  const std::string kernel = set.kernels.empty() ? "" : set.kernels[0];
+  auto ids_of = [&](int t) {
+    return std::array<int, 3>{tri.ids[tri.tris[t][0]], tri.ids[tri.tris[t][1]], tri.ids[tri.tris[t][2]]};
+  };
+  int refinable = 0;
+  for (int rank = 0; rank < nt && static_cast<int>(r.inserted.size()) < room; ++rank) {
+    const int t = order[rank];
+    const double radius = tri.circumradius_rad[t];
+    if (radius < opt.min_radius_rad) {
+      r.skipped.push_back({ids_of(t), "circumradius below the minimum"});
+      continue;
+    }
+    if (r.tri_relative[t] < opt.tolerance || r.tri_error[t] <= 0) {
+      r.skipped.push_back({ids_of(t), "error below the tolerance"});
+      continue;
+    }
+    ++refinable;
+    Vec3 c = tri.circumcentre[t];
+    std::string note;
+    if (c.z() < 0) {  // a circumcentre below the horizon moves up onto it: the rig lights the upper hemisphere
+      c.z() = 0;
+      c.normalize();
+      note = "circumcentre below the horizon, moved onto it";
+    }
+    // Too close to a direction inserted in this iteration (the circumcentres of neighbouring, nearly co-circular
+    // triangles nearly coincide) or, after moving onto the horizon, to an existing one: take the next triangle.
+    const double gap = std::max(opt.min_radius_rad, 0.5 * radius);
+    bool close = false;
+    for (const auto& ins : r.inserted)
+      if (angle_between(ins.dir, c) < gap) {
+        r.skipped.push_back({ids_of(t), "circumcentre close to new direction " + std::to_string(ins.id)});
+        close = true;
+        break;
+      }
+    if (close) continue;
+    double nearest = M_PI;
+    for (const Vec3& d : set.dirs) nearest = std::min(nearest, angle_between(d, c));
+    if (nearest < 0.5 * opt.min_radius_rad) {
+      r.skipped.push_back({ids_of(t), "circumcentre close to an existing direction"});
+      continue;
+    }
+    bool inside = true;
+    for (int e = 0; e < 3; ++e) {
+      const Vec3& a = tri.dirs[tri.tris[t][e]];
+      const Vec3& b = tri.dirs[tri.tris[t][(e + 1) % 3]];
+      inside = inside && a.cross(b).dot(c) >= 0;
+    }
+    if (!inside && note.empty()) note = "circumcentre outside its triangle";
+    r.inserted.push_back({next_id++, c, ids_of(t), r.tri_error[t], radius, rank + 1, note});
+  }
+  for (const auto& ins : r.inserted) {
+    r.next.ids.push_back(ins.id);
+    r.next.dirs.push_back(ins.dir);
+    r.next.kernels.push_back(kernel);
+    r.next.inserted.push_back(r.next.iteration);
+  }
+  if (refinable == 0 && r.inserted.empty())
+    r.stop = "no triangle left to refine (all below the minimum circumradius or the error tolerance)";
+  else if (static_cast<int>(r.inserted.size()) < room)
+    r.stop = "only " + std::to_string(r.inserted.size()) + " of " + std::to_string(room) + " directions could be inserted";
+  else if (opt.budget > 0 && static_cast<int>(r.next.ids.size()) >= opt.budget)
+    r.stop = "budget of " + std::to_string(opt.budget) + " images reached";
+  return r;
+}
+
+}  // namespace rf

@@ -1,0 +1,98 @@
+// refine-next: analyse S_j and its images, and choose S_j+1 (paper section 8.2).
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/manifest.hpp"
+#include "core/tool.hpp"
+#include "mesh/triangulation_io.hpp"
+#include "refine/refine.hpp"
+
+int main(int argc, char** argv) {
+  rf::Tool tool("refine-next", "One adaptive iteration: projection errors, the worst triangles, the next set.");
+  std::string set_path, tri_path, out, errors_path, inner_out, cache_path, previous_errors;
+  rf::RefineOptions opt;
+  double min_radius_deg = 2;
+  std::vector<int> roi_v;
+  tool.app.add_option("SET", set_path, "the current set S_j (rf/set/1)")->required();
+  tool.app.add_option("--tri", tri_path, "its triangulation (rf/tri/1)")->required();
+  tool.app.add_option("--images", opt.images, "folder of the images, <id>.exr")->capture_default_str();
+  tool.app.add_option("-o,--output", out, "the next set S_j+1, written last (rf/set/1)")->required();
+  tool.app.add_option("--errors", errors_path, "per-direction and per-triangle errors and the choices (rf/errors/1)")
+      ->required();
+  tool.app.add_option("--inner", inner_out, "inner products of this iteration, for the next (rf/inner/1)");
+  tool.app.add_option("--cache", cache_path, "inner products of the previous iteration (reused when present)");
+  tool.app.add_option("--previous-errors", previous_errors, "the previous iteration's errors (for the plateau rule)");
+  tool.app.add_option("-m", opt.m, "directions added per iteration")->capture_default_str()->check(CLI::Range(1, 100000));
+  tool.app.add_option("--min-radius-deg", min_radius_deg, "do not refine triangles with a smaller circumradius")
+      ->capture_default_str();
+  tool.app.add_option("--tolerance", opt.tolerance, "triangles whose relative error is below this are done")
+      ->capture_default_str();
+  tool.app.add_option("--budget", opt.budget, "images at most (0: no limit)")->capture_default_str();
+  tool.app.add_option("--plateau", opt.plateau, "stop when the total error falls by less than this fraction ...")
+      ->capture_default_str();
+  tool.app.add_option("--patience", opt.patience, "... in this many iterations in a row")->capture_default_str();
+  tool.app.add_option("--roi", roi_v, "X,Y,W,H region analysed")->delimiter(',')->expected(4);
+  tool.app.add_option("--box", opt.box, "average k x k boxes first")->capture_default_str()->check(CLI::Range(1, 64));
+  return tool.run(argc, argv, [&] {
+    opt.min_radius_rad = min_radius_deg * M_PI / 180;
+    if (roi_v.size() == 4) opt.roi = {roi_v[0], roi_v[1], roi_v[2], roi_v[3]};
+    const rf::json set_doc = rf::read_manifest(set_path, "set");
+    const rf::DirectionSet set = rf::read_set(set_path);
+    std::vector<std::string> inputs{set_path, tri_path};
+    if (set_doc.contains("stopped")) {  // the session has ended: the set carries on unchanged
+      rf::json next = set_doc;
+      next["iteration"] = set.iteration + 1;
+      next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
+      rf::write_manifest(errors_path, {{"schema", rf::schema_id("errors")}, {"set", set_path}, {"triangulation", tri_path},
+                                       {"iteration", set.iteration}, {"directions", rf::json::array()},
+                                       {"triangles", rf::json::array()}, {"inserted", rf::json::array()},
+                                       {"skipped", rf::json::array()}, {"total_error", 0}, {"total_norm2", 0},
+                                       {"stop", set_doc["stopped"]}}, "errors");
+      rf::write_manifest(out, next, "set");
+      return;
+    }
+    const rf::Triangulation tri = rf::read_tri(tri_path);
+    const rf::json config{{"folder", opt.images}, {"roi", {opt.roi.x, opt.roi.y, opt.roi.w, opt.roi.h}}, {"box", opt.box}};
+    rf::InnerProducts cache, inner;
+    if (!cache_path.empty() && rf::file_exists(cache_path)) {
+      cache = rf::inner_from_json(rf::read_manifest(cache_path, "inner"), config);
+      inputs.push_back(cache_path);
+    }
+    double prev_total = -1;
+    int prev_plateau = 0;
+    if (!previous_errors.empty() && rf::file_exists(previous_errors)) {
+      const rf::json pe = rf::read_manifest(previous_errors, "errors");
+      prev_total = pe["total_error"].get<double>();
+      prev_plateau = pe.value("plateau_count", 0);
+      inputs.push_back(previous_errors);
+    }
+    const rf::RefineResult r = rf::with_file(set_path, [&] {
+      return rf::refine(set, tri, opt, cache, inner, prev_total, prev_plateau);
+    });
+    rf::json dirs = rf::json::array(), tris = rf::json::array(), ins = rf::json::array(), skip = rf::json::array();
+    for (size_t i = 0; i < tri.ids.size(); ++i) dirs.push_back({{"id", tri.ids[i]}, {"error", r.error[i]}, {"norm2", r.norm2[i]}});
+    for (size_t t = 0; t < tri.tris.size(); ++t)
+      tris.push_back({{"ids", {tri.ids[tri.tris[t][0]], tri.ids[tri.tris[t][1]], tri.ids[tri.tris[t][2]]}},
+                      {"error", r.tri_error[t]}, {"relative", r.tri_relative[t]},
+                      {"circumradius_rad", tri.circumradius_rad[t]}});
+    for (const auto& x : r.inserted)
+      ins.push_back({{"id", x.id}, {"theta_rad", rf::theta_of(x.dir)}, {"phi_rad", rf::phi_of(x.dir)},
+                     {"triangle", x.triangle_ids}, {"triangle_error", x.triangle_error},
+                     {"circumradius_rad", x.circumradius_rad}, {"rank", x.rank}, {"note", x.note}});
+    for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});
+    rf::json errors{{"schema", rf::schema_id("errors")}, {"set", set_path}, {"triangulation", tri_path},
+                    {"iteration", set.iteration}, {"directions", dirs}, {"triangles", tris}, {"inserted", ins},
+                    {"skipped", skip}, {"total_error", r.total_error}, {"total_norm2", r.total_norm2},
+                    {"plateau_count", r.plateau_count}, {"stop", r.stop.empty() ? rf::json(nullptr) : rf::json(r.stop)},
+                    {"pairs_computed", r.pairs_computed}, {"pairs_reused", r.pairs_reused},
+                    {"images_read", r.images_read}};
+    errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
+    rf::write_manifest(errors_path, errors, "errors");
+    if (!inner_out.empty()) rf::write_manifest(inner_out, rf::inner_to_json(inner, config), "inner");
+    rf::json next = rf::set_to_json(r.next);
+    if (!r.stop.empty()) next["stopped"] = r.stop;
+    next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
+    rf::write_manifest(out, next, "set");
+  });
+}
