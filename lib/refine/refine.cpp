@@ -202,10 +202,11 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     r.next.kernels.push_back(kernel);
     r.next.inserted.push_back(r.next.iteration);
   }
-  if (refinable == 0 && r.inserted.empty())
-    r.stop = "no triangle left to refine (all below the minimum circumradius or the error tolerance)";
-  else if (static_cast<int>(r.inserted.size()) < room)
-    r.stop = "only " + std::to_string(r.inserted.size()) + " of " + std::to_string(room) + " directions could be inserted";
+  // The paper stopped the bottle once fewer than m directions could be inserted; here the last few are inserted
+  // too, and the session stops when none can be (the next iteration may find new work around them).
+  if (r.inserted.empty())
+    r.stop = refinable == 0 ? "no triangle left to refine (all below the minimum circumradius or the error tolerance)"
+                            : "no circumcentre far enough from the directions there are";
   else if (opt.budget > 0 && static_cast<int>(r.next.ids.size()) >= opt.budget)
     r.stop = "budget of " + std::to_string(opt.budget) + " images reached";
   return r;

@@ -1,0 +1,48 @@
+#!/usr/bin/env bats
+# pipelines/adaptive.mk: a session from S_0 to the final field; killed at several points it resumes, captures
+# nothing twice, and ends byte-identical; make -j gives the same; the diffuse sphere stops far earlier than the bottle.
+bats_require_minimum_version 1.5.0
+load helpers
+
+adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20 HEIGHT=20 REF_N=80 "$@"; }
+
+@test "adaptive.mk: runs, summarises, and a re-run does nothing" {
+  run adaptive SESSION=s N0=48 ITERATIONS=3 M=8 TOLERANCE=0 summary
+  [ "$status" -eq 0 ]
+  [[ "$output" == *"adaptive   72 directions after 3 iterations from 48"* ]]
+  [ "$(ls s/images | wc -l)" -eq 72 ]
+  for j in 000 001 002; do [ -s s/iter/$j/errors.json ] && [ -s s/iter/$j/inner.json ]; done
+  run adaptive SESSION=s N0=48 ITERATIONS=3 M=8 TOLERANCE=0
+  [[ "$output" == *"Nothing to be done"* ]]
+}
+
+@test "adaptive.mk: killed anywhere, it resumes without re-capturing and ends byte-identical" {
+  adaptive SESSION=ref N0=64 ITERATIONS=5 M=8 TOLERANCE=0 >/dev/null 2>&1
+  for delay in 0.3 0.8 1.5 2.5; do
+    rm -rf k
+    (adaptive SESSION=k N0=64 ITERATIONS=5 M=8 TOLERANCE=0 >/dev/null 2>&1 &
+     pid=$!; sleep "$delay"; pkill -KILL -P "$pid" || true; kill -KILL "$pid" 2>/dev/null || true; wait) || true
+    before=$(find k/images -name '*.exr' -printf '%f %T@\n' 2>/dev/null | sort)
+    adaptive SESSION=k N0=64 ITERATIONS=5 M=8 TOLERANCE=0 >/dev/null 2>&1
+    after=$(find k/images -name '*.exr' -printf '%f %T@\n' | sort)
+    # images captured before the kill were not captured again
+    [ -z "$(comm -23 <(echo "$before") <(echo "$after"))" ]
+    diff -r --exclude='.*.tmp.*' --exclude=rig.lock k ref
+  done
+}
+
+@test "adaptive.mk: make -j2 gives the same session" {
+  adaptive SESSION=a N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
+  adaptive -j2 SESSION=b N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
+  diff -r --exclude=rig.lock a b
+}
+
+@test "adaptive.mk: models only what the scene needs: the diffuse sphere stops far earlier than the bottle" {
+  adaptive SESSION=d SCENE=diffuse-sphere N0=256 ITERATIONS=30 TOLERANCE=0.005 WIDTH=32 HEIGHT=32 >/dev/null 2>&1
+  adaptive SESSION=b SCENE=bottle N0=256 ITERATIONS=30 TOLERANCE=0.005 WIDTH=32 HEIGHT=32 >/dev/null 2>&1
+  nd=$(jq '.directions | length' d/iter/030/set.json)
+  nb=$(jq '.directions | length' b/iter/030/set.json)
+  jq -e '.stopped | startswith("no triangle left")' d/iter/030/set.json
+  echo "diffuse sphere: $nd directions, bottle: $nb" >&3
+  [ $((nd - 256)) -lt $(((nb - 256) / 3)) ]  # fewer than a third of the bottle's additions
+}

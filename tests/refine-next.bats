@@ -1,0 +1,81 @@
+#!/usr/bin/env bats
+# refine-next from the outside: its choices checked against the triangulation, reuse of inner products,
+# the stopping rules, bad input.
+bats_require_minimum_version 1.5.0
+load helpers
+
+setup() {
+  cd "$BATS_TEST_TMPDIR"
+  fixed-pattern -n 64 -o set.json
+  triangulate set.json -o tri.json
+  mkdir images
+  rig-render --scene bottle --set set.json --out-dir images --width 24 --height 24
+}
+
+@test "refine-next: no arguments prints usage and exits 2; --help exits 0" {
+  run --separate-stderr refine-next
+  [ "$status" -eq 2 ]
+  run refine-next --help
+  [ "$status" -eq 0 ]
+}
+
+@test "refine-next: m circumcentres of the worst triangles, with new ids, explained" {
+  refine-next set.json --tri tri.json -m 8 -o next.json --errors e.json --inner inner.json
+  [ "$(jq '.directions | length' next.json)" -eq 72 ]
+  jq -e '[.directions[] | select(.iteration == 1) | .id] == [range(64; 72)]' next.json
+  jq -e '.iteration == 1 and (has("stopped") | not)' next.json
+  # triangle error = the sum of its corners' errors (step 3)
+  jq -e '(.directions | map({(.id | tostring): .error}) | add) as $e
+         | all(.triangles[]; (.error - ($e[.ids[0] | tostring] + $e[.ids[1] | tostring] + $e[.ids[2] | tostring]) | fabs) <= 1e-12 * (.error + 1e-300))' e.json
+  # every insertion is the circumcentre of its triangle in tri.json (or that point moved onto the horizon)
+  for k in 0 3 7; do
+    tri=$(jq -c ".inserted[$k].triangle" e.json)
+    cc=$(jq -c --argjson t "$tri" '.triangles[] | select(.ids == $t) | .circumcentre' tri.json)
+    th=$(jq ".inserted[$k].theta_rad" e.json); ph=$(jq ".inserted[$k].phi_rad" e.json)
+    jq -en --argjson c "$cc" --argjson t "$th" --argjson p "$ph" \
+      '(($t | sin) * ($p | cos) - $c[0] | fabs) < 1e-9 or ($c[2] < 0)' >/dev/null
+  done
+  # the worst triangle comes first; ranks increase
+  jq -e '[.inserted[].rank] | . == sort' e.json
+  jq -e '.inserted[0].triangle_error == ([.triangles[].error] | max)' e.json
+}
+
+@test "refine-next: a second iteration reuses the inner products and gives the same bytes as without them" {
+  refine-next set.json --tri tri.json -m 8 -o s1.json --errors e0.json --inner i0.json
+  rig-render --scene bottle --set s1.json --out-dir images --width 24 --height 24
+  triangulate s1.json -o t1.json
+  refine-next s1.json --tri t1.json -m 8 --cache i0.json -o a.json --errors ea.json --inner ia.json
+  refine-next s1.json --tri t1.json -m 8 -o b.json --errors eb.json --inner ib.json
+  jq -e '.pairs_reused > 0 and .images_read < 72' ea.json
+  jq -e '.pairs_reused == 0 and .images_read == 72' eb.json
+  cmp <(jq 'del(.producer)' a.json) <(jq 'del(.producer)' b.json)
+  cmp <(jq 'del(.producer, .pairs_reused, .pairs_computed, .images_read)' ea.json) \
+      <(jq 'del(.producer, .pairs_reused, .pairs_computed, .images_read)' eb.json)
+  cmp ia.json ib.json
+}
+
+@test "refine-next: stopping rules: budget, tolerance, minimum radius, and a stopped set carries on" {
+  refine-next set.json --tri tri.json -m 16 --budget 70 -o b.json --errors eb.json
+  [ "$(jq '.directions | length' b.json)" -eq 70 ]
+  jq -e '.stopped | startswith("budget of 70 images")' b.json
+  refine-next set.json --tri tri.json --tolerance 10 -o t.json --errors et.json
+  jq -e '(.directions | length) == 64 and (.stopped | startswith("no triangle left"))' t.json
+  refine-next set.json --tri tri.json --min-radius-deg 60 -o r.json --errors er.json
+  jq -e '.stopped | startswith("no triangle left")' r.json
+  refine-next t.json --tri tri.json -o t2.json --errors et2.json
+  jq -e '.iteration == 2 and (.directions | length) == 64 and .stopped' t2.json
+}
+
+@test "refine-next: a triangulation of another set, a missing image" {
+  fixed-pattern -n 30 -o other.json
+  triangulate other.json -o other-tri.json
+  run --separate-stderr refine-next set.json --tri other-tri.json -o n.json --errors e.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error refine-next set.json "is not the triangulation of this set"
+  [ ! -e n.json ] && [ ! -e e.json ]
+  rm images/5.exr
+  run --separate-stderr refine-next set.json --tri tri.json -o n.json --errors e.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error refine-next images/5.exr "no such file"
+  [ ! -e n.json ]
+}
