@@ -71,12 +71,15 @@ bench: deps
 bench-run: all build/bench-geometry build/bench-exr-read
 	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
 	tests/bench/bench-field.sh
+	tests/bench/bench-adaptive.sh
 
 # the parts alone
 bench-geometry: deps
 	$(MAKE) --no-print-directory all build/bench-geometry && build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
 bench-field: deps
 	$(MAKE) --no-print-directory all build/bench-exr-read && tests/bench/bench-field.sh
+bench-adaptive: deps
+	$(MAKE) --no-print-directory all && tests/bench/bench-adaptive.sh
 
 # make bench-quick: the same without the 10,000-direction pattern (about 5 minutes on its own)
 bench-quick: deps
@@ -90,5 +93,5 @@ demo: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field demo clean
+.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive demo clean
 -include $(shell find build -name '*.d' 2>/dev/null)
