@@ -2,7 +2,7 @@
 #   make          build every tool into bin/
 #   make test     install what is missing, build, run the unit tests and the bats suites
 #   make bench    benchmarks (time, memory and error side by side); never part of make test
-#   make demo     a session on a fresh machine: fixed pattern, triangulation, weights for a real map
+#   make demo     an adaptive session on the virtual rig against a fixed pattern of the same count
 #   make clean
 SHELL := bash
 .SHELLFLAGS := -euo pipefail -c
@@ -88,7 +88,7 @@ bench-quick: deps
 DEMO_SESSION ?= demo-session
 demo: deps
 	$(MAKE) --no-print-directory all
-	$(MAKE) --no-print-directory -f pipelines/fixed.mk SESSION=$(DEMO_SESSION) N=256 summary
+	$(MAKE) --no-print-directory -f pipelines/demo.mk SESSION=$(DEMO_SESSION) summary
 
 clean:
 	rm -rf bin build

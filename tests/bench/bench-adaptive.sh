@@ -27,6 +27,7 @@ for scene in $SCENES; do
   # fixed patterns
   for n in 256 384 512 768 1025; do
     S=$W/fixed-$scene-$RES-$n
+    rm -rf "$S"
     mkdir -p "$S/images"
     "$B/fixed-pattern" -n $n -o "$S/set.json"
     t0=$(now)
@@ -39,6 +40,7 @@ for scene in $SCENES; do
   done
   # adaptive: 48 iterations of 16 from 256, the paper's settings (no tolerance: it runs to 1024)
   A=$W/adaptive-$scene-$RES
+  rm -rf "$A"
   t0=$(now)
   make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=$scene N0=256 ITERATIONS=48 M=16 \
     TOLERANCE=0 WIDTH=$RES HEIGHT=$RES "$A/iter/048/capture.json" "$A/iter/048/tri.json" >/dev/null 2>&1
