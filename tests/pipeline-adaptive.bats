@@ -46,3 +46,33 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   echo "diffuse sphere: $nd directions, bottle: $nb" >&3
   [ $((nd - 256)) -lt $(((nb - 256) / 3)) ]  # fewer than a third of the bottle's additions
 }
+
+@test "adaptive.mk two-level: sparse S_0 directions recorded wide, scaled to their narrow neighbourhood" {
+  adaptive SESSION=t N0=48 ITERATIONS=3 M=8 TOLERANCE=0 two-level >/dev/null 2>&1
+  n=$(jq '.directions | length' t/two-level/wide.json)
+  [ "$n" -gt 0 ]
+  jq -e 'all(.directions[]; .iteration == 0 and .kernel == "wide")' t/two-level/wide.json
+  jq -e '.kernel == "wide"' t/two-level/wide-capture.json
+  jq -e --argjson n "$n" '.two_level.wide == $n and ([.directions[] | select(.kernel == "wide")] | length) == $n' t/two-level/set.json
+  [ "$(ls t/two-level/images | wc -l)" -eq 72 ]
+  [ -s t/renders/studio-two-level.exr ]
+  # Images are normalised to unit source power, so the scales that match each wide image to its narrow
+  # neighbourhood centre on 1 (single ones stray where the field changes fast: 0.1 to 5 here).
+  jq -e '[.two_level.scales[].scale[1]] | sort | .[length / 2 | floor] | . > 0.85 and . < 1.15' t/two-level/set.json
+  cd t
+  mkdir g
+  "$ROOT/bin/two-level" combine iter/003/set.json --tri iter/003/tri.json --wide two-level/wide.json \
+    --wide-images two-level/wide-images --out-dir g --scale global -o g.json
+  jq -e '[.two_level.scales[].scale[0]] | unique | length == 1' g.json   # one factor for all
+  jq -e '.two_level.scales[0].scale[0] > 0.85 and .two_level.scales[0].scale[0] < 1.15' g.json
+}
+
+@test "two-level select: the paper's rule takes S_0 directions far from all neighbours; density any sparse one" {
+  adaptive SESSION=u N0=48 ITERATIONS=2 M=8 TOLERANCE=0 u/iter/002/tri.json >/dev/null 2>&1
+  two-level select u/iter/002/set.json --tri u/iter/002/tri.json --threshold-deg 0.1 -o all0.json
+  [ "$(jq '.directions | length' all0.json)" -eq 48 ]   # every S_0 direction is farther than 0.1 deg from all
+  two-level select u/iter/002/set.json --tri u/iter/002/tri.json --rule density --threshold-deg 0.1 -o all.json
+  [ "$(jq '.directions | length' all.json)" -eq 64 ]
+  two-level select u/iter/002/set.json --tri u/iter/002/tri.json --threshold-deg 90 -o none.json
+  [ "$(jq '.directions | length' none.json)" -eq 0 ]
+}

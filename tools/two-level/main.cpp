@@ -1,0 +1,109 @@
+// two-level: combine a narrow-kernel field with wide-kernel records of its sparse directions (paper section 9).
+//   two-level select SET --tri TRI [--rule paper|density] -o wide.json     which directions to record wide
+//   two-level combine SET --tri TRI --wide wide.json ... --out-dir DIR -o combined.json
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/manifest.hpp"
+#include "core/tool.hpp"
+#include "field/field.hpp"
+#include "mesh/triangulation_io.hpp"
+#include "refine/two_level.hpp"
+
+int main(int argc, char** argv) {
+  rf::Tool tool("two-level", "Two-level reflectance fields: choose the directions to record with the wide kernel, "
+                             "then combine the scaled wide images with the narrow field.");
+  std::string set_path, tri_path, out, rule = "paper", wide_path, narrow_images = "images", wide_images, out_dir,
+      scale_mode = "local";
+  double threshold_deg = -1;
+  auto* sel = tool.app.add_subcommand("select", "the directions to record with the wide kernel (rf/set/1)");
+  auto* comb = tool.app.add_subcommand("combine", "scale the wide images and write the combined field");
+  tool.app.require_subcommand(1);
+  for (auto* c : {sel, comb}) {
+    c->add_option("SET", set_path, "the final set (rf/set/1)")->required();
+    c->add_option("--tri", tri_path, "its triangulation (rf/tri/1)")->required();
+    c->add_option("-o,--output", out, "manifest to write")->required();
+  }
+  sel->add_option("--rule", rule, "paper: S_0 directions farther than the threshold from every neighbour; density: "
+                                  "any direction whose nearest neighbour is farther than the threshold")
+      ->check(CLI::IsMember({"paper", "density"}))->capture_default_str();
+  sel->add_option("--threshold-deg", threshold_deg, "paper: 9 (default); density: the narrow kernel's d50%, 4.286");
+  comb->add_option("--wide", wide_path, "the wide directions (from select)")->required();
+  comb->add_option("--narrow-images", narrow_images, "folder of the narrow images")->capture_default_str();
+  comb->add_option("--wide-images", wide_images, "folder of the wide images")->required();
+  comb->add_option("--out-dir", out_dir, "folder for the combined field's images")->required();
+  comb->add_option("--scale", scale_mode, "local: each wide image to its own neighbourhood (the paper's); global: one "
+                                          "factor for all (the kernels' brightness ratio); none: as captured")
+      ->check(CLI::IsMember({"local", "global", "none"}))->capture_default_str();
+  return tool.run(argc, argv, [&] {
+    const rf::DirectionSet set = rf::read_set(set_path);
+    const rf::Triangulation tri = rf::read_tri(tri_path);
+    if (tri.ids != set.ids) throw rf::Error(tri_path, "", "is not the triangulation of " + set_path);
+    if (sel->parsed()) {
+      const rf::WideRule r = rule == "density" ? rf::WideRule::density : rf::WideRule::paper;
+      const double th = (threshold_deg > 0 ? threshold_deg : (r == rf::WideRule::paper ? 9.0 : 4.286)) * M_PI / 180;
+      rf::DirectionSet wide;
+      wide.convention = set.convention;
+      wide.iteration = set.iteration;
+      for (int v : rf::select_wide(tri, set, r, th)) {
+        wide.ids.push_back(set.ids[v]), wide.dirs.push_back(set.dirs[v]);
+        wide.kernels.push_back("wide"), wide.inserted.push_back(set.inserted[v]);
+      }
+      rf::json doc = rf::set_to_json(wide);
+      doc["producer"] = rf::producer(tool.name(), tool.args(), {set_path, tri_path});
+      rf::write_manifest(out, doc, "set");
+      return;
+    }
+    const rf::DirectionSet wide = rf::read_set(wide_path);
+    std::vector<char> is_wide(set.ids.size(), 0);
+    for (int id : wide.ids) {
+      auto it = std::find(set.ids.begin(), set.ids.end(), id);
+      if (it == set.ids.end()) throw rf::Error(wide_path, "directions", "id " + std::to_string(id) + " is not in " + set_path);
+      is_wide[it - set.ids.begin()] = 1;
+    }
+    // Narrow pixel sums of every direction (for the scale of the wide images), then the combined images.
+    std::vector<std::array<double, 3>> sums(set.ids.size());
+    std::vector<rf::Image> narrow(set.ids.size());
+    for (size_t i = 0; i < set.ids.size(); ++i) {
+      narrow[i] = rf::read_field_image(rf::image_path(narrow_images, set.ids[i]), i ? &narrow[0] : nullptr);
+      sums[i] = rf::pixel_sums(narrow[i]);
+    }
+    rf::DirectionSet combined = set;
+    rf::json scales = rf::json::array();
+    std::vector<rf::Image> wides(set.ids.size());
+    std::vector<std::array<double, 3>> local(set.ids.size(), {1, 1, 1});
+    std::array<double, 3> num{0, 0, 0}, den{0, 0, 0};  // global: sum of the local numerators over the denominators
+    for (size_t i = 0; i < set.ids.size(); ++i) {
+      if (!is_wide[i]) continue;
+      const std::string p = rf::image_path(wide_images, set.ids[i]);
+      wides[i] = rf::read_field_image(p);
+      if (wides[i].width != narrow[0].width || wides[i].height != narrow[0].height)
+        throw rf::Error(p, "", "differs in size from the narrow images");
+      local[i] = rf::wide_scale(tri, static_cast<int>(i), sums, wides[i]);
+      const auto w = rf::pixel_sums(wides[i]);
+      for (int c = 0; c < 3; ++c) num[c] += local[i][c] * w[c], den[c] += w[c];
+    }
+    for (size_t i = 0; i < set.ids.size(); ++i) {
+      rf::Image img = narrow[i];
+      if (is_wide[i]) {
+        rf::Image w = std::move(wides[i]);
+        std::array<double, 3> s = local[i];
+        if (scale_mode == "none") s = {1, 1, 1};
+        if (scale_mode == "global")
+          for (int c = 0; c < 3; ++c) s[c] = den[c] > 0 ? num[c] / den[c] : 1;
+        for (size_t k = 0; k < w.rgb.size(); ++k) w.rgb[k] = static_cast<float>(w.rgb[k] * s[k % 3]);
+        img = std::move(w);
+        scales.push_back({{"id", set.ids[i]}, {"scale", s}});
+        combined.kernels[i] = "wide";
+      }
+      img.attrs["source_kernel"] = img.attrs["kernel"];
+      img.attrs["kernel"] = "two-level";
+      rf::write_exr(rf::image_path(out_dir, set.ids[i]), img, rf::PixelFormat::float32);
+    }
+    rf::json doc = rf::set_to_json(combined);
+    doc["two_level"] = {{"wide", wide.ids.size()}, {"narrow", set.ids.size() - wide.ids.size()},
+                        {"images", out_dir}, {"scales", scales}};
+    doc["producer"] = rf::producer(tool.name(), tool.args(), {set_path, tri_path, wide_path});
+    rf::write_manifest(out, doc, "set");
+  });
+}
