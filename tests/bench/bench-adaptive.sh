@@ -68,7 +68,7 @@ for scene in $SCENES; do
   # Fixed, adaptive and two-level at equal stored images, relit in a real environment map, against the reference
   # relit in the same map (sse-eval --render --against: the metric that compares fields of different kernels).
   make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=$scene N0=256 ITERATIONS=48 M=16 \
-    TOLERANCE=0 WIDTH=$RES HEIGHT=$RES two-level >/dev/null 2>&1
+    TOLERANCE=0 WIDTH=$RES HEIGHT=$RES two-level "$A/renders/studio.exr" >/dev/null 2>&1
   [ -s "$R/tri.json" ] || "$B/triangulate" "$R/set.json" -o "$R/tri.json"
   "$B/weights" "$R/tri.json" --map "$ROOT/tests/data/envmaps/studio.exr" -o "$R/w.json" 2>/dev/null
   "$B/relight" "$R/w.json" --images "$R/images" -q -o "$R/studio.exr"
@@ -77,8 +77,8 @@ for scene in $SCENES; do
   "$B/relight" "$F/w.json" --images "$F/images" -q -o "$F/studio.exr"
   p=$(jq .two_level.wide "$A/two-level/set.json")
   for x in "fixed 1025:$F/studio.exr" "adaptive 1024:$A/renders/studio.exr" "two-level 1024 (p = $p re-recorded wide):$A/renders/studio-two-level.exr"; do
-    printf "  in studio.exr: %-38s relative SSE against the reference rendering %.5f\n" "${x%%:*}" \
-      "$("$B/sse-eval" --render "${x#*:}" --against "$R/studio.exr" | jq .relative_sse)"
+    rel=$("$B/sse-eval" --render "${x#*:}" --against "$R/studio.exr")
+    printf "  in studio.exr: %-38s relative SSE against the reference rendering %.5f\n" "${x%%:*}" "$(jq .relative_sse <<<"$rel")"
   done
   # Fig. 15: Delaunay edge angles of the final sets, percentiles, with the narrow kernel's d10% = 2.5 and d50% = 4.286 deg
   for T in "$A/iter/048/tri.json" "$W/fixed-$scene-$RES-1025/tri.json"; do
