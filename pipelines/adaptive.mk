@@ -4,13 +4,6 @@
 #   make -f pipelines/adaptive.mk SESSION=dir [N0=256] [ITERATIONS=48] [M=16] [SCENE=bottle] [KERNEL=narrow] ...
 # Each iteration is a set of real files; kill it anywhere and re-run: it resumes, captures nothing twice, and ends
 # byte-identical. Capture steps take the rig lock (rig.lock in the session); analysis may run under make -j.
-SHELL := bash
-.SHELLFLAGS := -euo pipefail -c
-.DELETE_ON_ERROR:
-# No bare .SECONDARY: a lost intermediate (a deleted tri.json) must be rebuilt when asked for.
-
-RF_ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))..)
-BIN ?= $(RF_ROOT)/bin
 SESSION ?= session
 N0 ?= 256
 ITERATIONS ?= 48
@@ -20,39 +13,15 @@ TOLERANCE ?= 0.005
 BUDGET ?= 0
 PLATEAU ?= 0
 PATIENCE ?= 3
-SEED ?= 1
-SCENE ?= bottle
-KERNEL ?= narrow
-CAMERA ?= sim
-WIDTH ?= 64
-HEIGHT ?= 64
-BOX ?= 1
-SCHEME ?= solid-angle
-MAP ?= $(RF_ROOT)/tests/data/envmaps/studio.exr
-LIGHT ?= $(basename $(notdir $(MAP)))
-REF_N ?= 1000
-REF_SEED ?= 1000
-
-in_session = $(patsubst $(SESSION)/%,%,$(1))
 it = $(shell printf %03d $(1))
 ITERS := $(shell seq 0 $(ITERATIONS))
 LAST := $(call it,$(ITERATIONS))
-RENDER_FLAGS = --scene $(SCENE) --kernel $(KERNEL) --width $(WIDTH) --height $(HEIGHT)
-ifeq ($(CAMERA),sim)
-capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) -q --record $(3)
-else
-capture = flock rig.lock $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
-endif
-
 FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
-ENV := $(SESSION)/maps/$(LIGHT).exr
-WEIGHTS := $(SESSION)/light/$(LIGHT).json
-RENDER := $(SESSION)/renders/$(LIGHT).exr
-REF_SET := $(SESSION)/ref/set.json
-REF_CAPTURE := $(SESSION)/ref/capture.json
-EVAL := $(SESSION)/eval/ref.json
+FIELD_TRI = $(FINAL_TRI)
+FIELD_CAPTURE = $(FINAL_CAPTURE)
+include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
 
 all: $(RENDER) $(EVAL)
 
@@ -87,32 +56,6 @@ $(FINAL_CAPTURE): $(FINAL_SET)
 
 $(FINAL_TRI): $(FINAL_SET)
 	cd $(SESSION) && $(BIN)/triangulate $(call in_session,$<) -o $(call in_session,$@)
-
-$(ENV): $(MAP)
-	@mkdir -p $(@D)
-	cp $< $@.tmp && mv $@.tmp $@
-
-$(WEIGHTS): $(FINAL_TRI) $(ENV)
-	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/weights $(call in_session,$<) --map $(call in_session,$(ENV)) --scheme $(SCHEME) \
-	  -o $(call in_session,$@) 2>/dev/null
-
-$(RENDER): $(WEIGHTS) $(FINAL_CAPTURE)
-	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/relight $(call in_session,$<) --images images -q -o $(call in_session,$@)
-
-$(REF_SET):
-	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/fixed-pattern -n $(REF_N) --seed $(REF_SEED) --kernel $(KERNEL) -o $(call in_session,$@)
-
-$(REF_CAPTURE): $(REF_SET)
-	@mkdir -p $(SESSION)/ref/images
-	cd $(SESSION) && $(call capture,$(call in_session,$<),ref/images,$(call in_session,$@))
-
-$(EVAL): $(FINAL_TRI) $(FINAL_CAPTURE) $(REF_CAPTURE)
-	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/sse-eval $(call in_session,$<) --images images --reference $(call in_session,$(REF_SET)) \
-	  --reference-images ref/images --box $(BOX) --scheme $(SCHEME) -q -o $(call in_session,$@)
 
 summary: all
 	@jq -r '"adaptive   \(.directions | length) directions after \(.iteration) iterations from \([.directions[] | select(.iteration == 0)] | length)" + (if .stopped then ", stopped: \(.stopped)" else "" end)' $(FINAL_SET)

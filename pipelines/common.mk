@@ -1,0 +1,74 @@
+# What every session pipeline shares: settings, the capture back end, and the steps after a field is captured
+# (the target light's weights, the relit image, the dense reference and the error against it).
+# The including pipeline sets FIELD_TRI and FIELD_CAPTURE (the final field) before including this file.
+SHELL := bash
+.DEFAULT_GOAL := all
+.SHELLFLAGS := -euo pipefail -c
+.DELETE_ON_ERROR:
+# No bare .SECONDARY: it would make every target intermediate, and a lost intermediate file (a deleted tri.json)
+# would then not be rebuilt while the final files exist. There are no pattern rules here, so nothing is deleted.
+
+RF_ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))..)
+BIN ?= $(RF_ROOT)/bin
+SESSION ?= session
+SEED ?= 1
+SCENE ?= bottle
+KERNEL ?= narrow
+# sim: the virtual rig renders SCENE; replay:PATH answers from a dense data set (a folder with set.json and images/,
+# or an RTI .lp file) with the nearest recorded direction.
+CAMERA ?= sim
+WIDTH ?= 64
+HEIGHT ?= 64
+BOX ?= 1
+SCHEME ?= solid-angle
+MAP ?= $(RF_ROOT)/tests/data/envmaps/studio.exr
+LIGHT ?= $(basename $(notdir $(MAP)))
+ROTATE_DEG ?= 0
+REF_N ?= 1000
+REF_SEED ?= 1000
+
+# Tools run inside the session folder, so the paths manifests record are relative to it.
+in_session = $(patsubst $(SESSION)/%,%,$(1))
+RENDER_FLAGS = --scene $(SCENE) --kernel $(KERNEL) --width $(WIDTH) --height $(HEIGHT)
+# $(call capture,set,image folder,manifest): every image of the set not yet there, then the manifest (written
+# last, so it means all images are there). The rig is one physical thing: captures take its lock.
+ifeq ($(CAMERA),sim)
+capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) -q --record $(3)
+else
+capture = flock rig.lock $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
+endif
+
+ENV := $(SESSION)/maps/$(LIGHT).exr
+WEIGHTS := $(SESSION)/light/$(LIGHT).json
+RENDER := $(SESSION)/renders/$(LIGHT).exr
+REF_SET := $(SESSION)/ref/set.json
+REF_CAPTURE := $(SESSION)/ref/capture.json
+EVAL := $(SESSION)/eval/ref.json
+
+# The map is copied in, so the session is self-contained.
+$(ENV): $(MAP)
+	@mkdir -p $(@D)
+	cp $< $@.tmp && mv $@.tmp $@
+
+$(WEIGHTS): $(FIELD_TRI) $(ENV)
+	@mkdir -p $(@D)
+	cd $(SESSION) && $(BIN)/weights $(call in_session,$<) --map $(call in_session,$(ENV)) --rotate-deg $(ROTATE_DEG) \
+	  --scheme $(SCHEME) -o $(call in_session,$@)
+
+$(RENDER): $(WEIGHTS) $(FIELD_CAPTURE)
+	@mkdir -p $(@D)
+	cd $(SESSION) && $(BIN)/relight $(call in_session,$<) --images images -q -o $(call in_session,$@)
+
+# The dense reference: REF_N directions captured with the same scene, kernel and camera.
+$(REF_SET):
+	@mkdir -p $(@D)
+	cd $(SESSION) && $(BIN)/fixed-pattern -n $(REF_N) --seed $(REF_SEED) --kernel $(KERNEL) -o $(call in_session,$@)
+
+$(REF_CAPTURE): $(REF_SET)
+	@mkdir -p $(SESSION)/ref/images
+	cd $(SESSION) && $(call capture,$(call in_session,$<),ref/images,$(call in_session,$@))
+
+$(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE)
+	@mkdir -p $(@D)
+	cd $(SESSION) && $(BIN)/sse-eval $(call in_session,$<) --images images --reference $(call in_session,$(REF_SET)) \
+	  --reference-images ref/images --box $(BOX) --scheme $(SCHEME) -q -o $(call in_session,$@)
