@@ -69,7 +69,9 @@ summary: all
 # Two-level field (section 9): the sparse directions of S_0 recorded again with the wide kernel, scaled into the
 # final narrow field; relit in the same light. WIDE_RULE=density picks by local density instead (section 10.1).
 WIDE_RULE ?= paper
-WIDE_THRESHOLD_DEG ?= $(if $(filter density,$(WIDE_RULE)),4.286,9)
+WIDE_THRESHOLD_DEG ?= 9
+# density rule: kernels narrow to wide, each with the largest local spacing it may sample (its d50%, degrees)
+KERNELS ?= $(KERNEL):4.286,wide
 WIDE_SET := $(SESSION)/two-level/wide.json
 WIDE_CAPTURE := $(SESSION)/two-level/wide-capture.json
 TWO_LEVEL := $(SESSION)/two-level/set.json
@@ -78,11 +80,11 @@ TWO_LEVEL_RENDER := $(SESSION)/renders/$(LIGHT)-two-level.exr
 $(WIDE_SET): $(FINAL_SET) $(FINAL_TRI)
 	@mkdir -p $(@D)
 	cd $(SESSION) && $(BIN)/two-level select $(call in_session,$(FINAL_SET)) --tri $(call in_session,$(FINAL_TRI)) \
-	  --rule $(WIDE_RULE) --threshold-deg $(WIDE_THRESHOLD_DEG) -o $(call in_session,$@)
+	  --rule $(WIDE_RULE) --threshold-deg $(WIDE_THRESHOLD_DEG) --kernels $(KERNELS) -o $(call in_session,$@)
 
 $(WIDE_CAPTURE): $(WIDE_SET)
 	@mkdir -p $(SESSION)/two-level/wide-images
-	cd $(SESSION) && $(subst --kernel $(KERNEL),--kernel wide,$(call capture,$(call in_session,$<),two-level/wide-images,$(call in_session,$@)))
+	cd $(SESSION) && $(subst --kernel $(KERNEL),--kernel set,$(call capture,$(call in_session,$<),two-level/wide-images,$(call in_session,$@)))
 
 $(TWO_LEVEL): $(FINAL_SET) $(FINAL_TRI) $(FINAL_CAPTURE) $(WIDE_SET) $(WIDE_CAPTURE)
 	@mkdir -p $(SESSION)/two-level/images

@@ -52,7 +52,7 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   n=$(jq '.directions | length' t/two-level/wide.json)
   [ "$n" -gt 0 ]
   jq -e 'all(.directions[]; .iteration == 0 and .kernel == "wide")' t/two-level/wide.json
-  jq -e '.kernel == "wide"' t/two-level/wide-capture.json
+  jq -e '.kernel == "per direction" and all(.images[]; .kernel == "wide")' t/two-level/wide-capture.json
   jq -e --argjson n "$n" '.two_level.wide == $n and ([.directions[] | select(.kernel == "wide")] | length) == $n' t/two-level/set.json
   [ "$(ls t/two-level/images | wc -l)" -eq 72 ]
   [ -s t/renders/studio-two-level.exr ]
@@ -75,4 +75,28 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   [ "$(jq '.directions | length' all.json)" -eq 64 ]
   two-level select u/iter/002/set.json --tri u/iter/002/tri.json --threshold-deg 90 -o none.json
   [ "$(jq '.directions | length' none.json)" -eq 0 ]
+}
+
+@test "two-level: several kernels in one field, each direction's from its local sampling density" {
+  adaptive SESSION=v N0=48 ITERATIONS=3 M=8 TOLERANCE=0 v/iter/003/capture.json v/iter/003/tri.json >/dev/null 2>&1
+  cd v
+  frost="$ROOT/tests/data/kernel-frost.json"
+  "$ROOT/bin/two-level" select iter/003/set.json --tri iter/003/tri.json --rule density \
+    --kernels "narrow:22,$frost:25,wide" -o k.json
+  # directions whose longest one-ring edge exceeds 22 degrees are in k.json: the frost kernel up to 25, wide beyond
+  # (48 + 24 directions: local spacings of 15 to 35 degrees, so all three kernels occur)
+  jq -e --arg f "$frost" '[.directions[].kernel] | unique == ([$f, "wide"] | sort)' k.json
+  n=$(jq '.directions | length' k.json)
+  [ "$n" -gt 0 ]
+  mkdir kimg out
+  "$ROOT/bin/rig-render" --scene bottle --kernel set --set k.json --out-dir kimg --width 20 --height 20 --record kc.json
+  jq -e 'all(.images[]; .kernel != null)' kc.json
+  "$ROOT/bin/two-level" combine iter/003/set.json --tri iter/003/tri.json --wide k.json --wide-images kimg \
+    --out-dir out -o combined.json
+  jq -e --argjson n "$n" '([.directions[] | select(.kernel != "narrow")] | length) == $n' combined.json
+  run --separate-stderr "$ROOT/bin/two-level" select iter/003/set.json --tri iter/003/tri.json --rule density \
+    --kernels "narrow:5,wide:4" -o bad.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *"limits must grow from narrow to wide"* ]]
+  [ ! -e bad.json ]
 }

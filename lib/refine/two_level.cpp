@@ -1,17 +1,60 @@
 #include "refine/two_level.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include "core/error.hpp"
 
 namespace rf {
 
-std::vector<int> select_wide(const Triangulation& tri, const DirectionSet& set, WideRule rule, double threshold_rad) {
+std::vector<int> select_wide(const Triangulation& tri, const DirectionSet& set, double threshold_rad) {
   std::vector<int> out;
   for (size_t i = 0; i < tri.ids.size(); ++i) {
-    if (rule == WideRule::paper && set.inserted[i] != 0) continue;
+    if (set.inserted[i] != 0) continue;
     double nearest = M_PI;
     for (int k : tri.one_rings[i]) nearest = std::min(nearest, angle_between(tri.dirs[i], tri.dirs[k]));
     if (nearest > threshold_rad) out.push_back(static_cast<int>(i));
   }
+  return out;
+}
+
+std::vector<int> kernel_by_density(const Triangulation& tri, const std::vector<KernelStep>& ladder) {
+  std::vector<int> out(tri.ids.size(), 0);
+  for (size_t i = 0; i < tri.ids.size(); ++i) {
+    double spacing = 0;
+    for (int k : tri.one_rings[i]) spacing = std::max(spacing, angle_between(tri.dirs[i], tri.dirs[k]));
+    int s = 0;
+    while (s + 1 < static_cast<int>(ladder.size()) && spacing > ladder[s].limit_rad) ++s;
+    out[i] = s;
+  }
+  return out;
+}
+
+std::vector<KernelStep> parse_kernel_ladder(const std::string& text) {
+  std::vector<KernelStep> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const size_t colon = item.find(':');
+    KernelStep k{item.substr(0, colon), M_PI};
+    if (k.kernel.empty()) throw Error("", "kernels", "an empty kernel name in \"" + text + "\"");
+    if (colon != std::string::npos) {
+      char* end = nullptr;
+      const std::string num = item.substr(colon + 1);
+      const double deg = std::strtod(num.c_str(), &end);
+      if (num.empty() || *end != '\0' || !(deg > 0)) throw Error("", "kernels", "\"" + item + "\" needs a positive limit in degrees");
+      k.limit_rad = deg * M_PI / 180;
+      if (!out.empty() && !(k.limit_rad > out.back().limit_rad)) throw Error("", "kernels", "limits must grow from narrow to wide");
+    } else if (comma != std::string::npos) {
+      throw Error("", "kernels", "\"" + item + "\" needs a limit (only the widest kernel has none)");
+    }
+    out.push_back(k);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (out.size() < 2) throw Error("", "kernels", "name at least two kernels, narrow to wide");
   return out;
 }
 

@@ -9,17 +9,22 @@
 
 namespace rf {
 
-enum class WideRule {
-  // The paper's: directions of S_0 whose angle to every one-ring neighbour exceeds the threshold (default 9 deg).
-  paper,
-  // From the local sampling density (section 10.1): any direction whose nearest one-ring neighbour is farther than
-  // the narrow kernel's limit (its d50%, 4.286 deg) can not hold the narrow kernel's frequencies without aliasing,
-  // so it is recorded with the wide kernel.
-  density,
-};
 
-// Vertex indices (of `tri`) to record with the wide kernel. `set` gives each direction's iteration of insertion.
-std::vector<int> select_wide(const Triangulation& tri, const DirectionSet& set, WideRule rule, double threshold_rad);
+// The paper's rule: the vertices of S_0 (iteration 0 in `set`) whose angle to every one-ring neighbour exceeds
+// the threshold (9 degrees in the paper), to record again with the wide kernel.
+std::vector<int> select_wide(const Triangulation& tri, const DirectionSet& set, double threshold_rad);
+
+struct KernelStep {
+  std::string kernel;
+  double limit_rad;  // the largest local spacing this kernel may sample; the last step takes everything
+};
+// From the local sampling density (section 10.1), for any number of kernels: a direction whose local spacing (its
+// longest one-ring edge) exceeds a kernel's limit (the kernel's d50%: 4.286 degrees for the narrow one, Fig. 14)
+// cannot hold that kernel's frequencies without aliasing, so it takes the next, wider kernel. Per vertex: the index
+// of the narrowest kernel of `ladder` (narrow to wide) whose limit holds its local spacing.
+std::vector<int> kernel_by_density(const Triangulation& tri, const std::vector<KernelStep>& ladder);
+// "narrow:4.286,frost:6.923,wide": limits in degrees, the last without one.
+std::vector<KernelStep> parse_kernel_ladder(const std::string& text);
 
 // Per-channel scale for the wide image of vertex i: the mean, over i and its one-ring, of the narrow images'
 // per-channel pixel sums, divided by the wide image's per-channel pixel sum (1 where that sum is 0).

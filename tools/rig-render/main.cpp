@@ -1,6 +1,8 @@
 // rig-render: the virtual rig's camera image for one light direction, or for every direction of a set.
 #include <unistd.h>
 
+#include <map>
+
 #include <cstdio>
 
 #include "core/error.hpp"
@@ -19,7 +21,8 @@ int main(int argc, char** argv) {
   bool half = false, quiet = false;
   tool.app.add_option("--scene", scene_name, "bottle, board, figure, mirror-sphere, diffuse-sphere, empty")
       ->check(CLI::IsMember(rf::scene_names()))->capture_default_str();
-  tool.app.add_option("--kernel", kernel_name, "light kernel: narrow, wide, or a kernel file (rf/kernel/1, .json)")
+  tool.app.add_option("--kernel", kernel_name, "light kernel: narrow, wide, a kernel file (rf/kernel/1, .json), or "
+                                               "\"set\": each direction's own, from the set")
       ->capture_default_str();
   tool.app.add_option("--theta-deg", theta_deg, "light direction: angle from the zenith");
   tool.app.add_option("--phi-deg", phi_deg, "light direction: azimuth")->capture_default_str();
@@ -36,30 +39,43 @@ int main(int argc, char** argv) {
   tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
     const rf::Scene scene = rf::make_scene(scene_name);
-    const rf::Kernel kernel = rf::load_kernel(kernel_name);
-    kernel_name = kernel.name;
+    const bool per_direction = kernel_name == "set";
+    std::map<std::string, rf::Kernel> kernels;  // by name or file, loaded once
+    auto kernel_for = [&](const std::string& spec) -> const rf::Kernel& {
+      auto it = kernels.find(spec);
+      return it != kernels.end() ? it->second : kernels.emplace(spec, rf::load_kernel(spec)).first->second;
+    };
+    if (!per_direction) kernel_name = kernel_for(kernel_name).name;
     const rf::Camera cam;
     const auto format = half ? rf::PixelFormat::half : rf::PixelFormat::float32;
-    auto render_one = [&](const rf::Vec3& d, int the_id, const std::string& path) {
+    auto render_one = [&](const rf::Vec3& d, int the_id, const std::string& path, const std::string& spec) {
       if (d.z() < -1e-12)
         throw rf::Error("", "direction", "theta " + std::to_string(rf::theta_of(d) * 180 / M_PI) + "° is below the horizon");
+      const rf::Kernel& kernel = kernel_for(spec);
       rf::Image img = rf::render(scene, cam, kernel, d, opt);
-      img.attrs = {{"scene", scene_name}, {"kernel", kernel_name}, {"theta_rad", rf::attr_number(rf::theta_of(d))},
+      img.attrs = {{"scene", scene_name}, {"kernel", kernel.name}, {"theta_rad", rf::attr_number(rf::theta_of(d))},
                    {"phi_rad", rf::attr_number(rf::phi_of(d))}, {"convention", "rf-zup"}};
       if (the_id >= 0) img.attrs["id"] = std::to_string(the_id);
       rf::write_exr(path, img, format);
     };
     if (set_path.empty()) {
       if (theta_deg < 0 || out.empty()) throw rf::Error("", "", "give --theta-deg and -o, or --set");
-      render_one(rf::dir_from_theta_phi(theta_deg * M_PI / 180, phi_deg * M_PI / 180), -1, out);
+      if (per_direction) throw rf::Error("", "--kernel", "\"set\" needs --set");
+      render_one(rf::dir_from_theta_phi(theta_deg * M_PI / 180, phi_deg * M_PI / 180), -1, out, kernel_name);
       return;
     }
     const rf::DirectionSet set = rf::read_set(set_path);
+    auto spec_of = [&](size_t i) {
+      if (!per_direction) return kernel_name;
+      if (set.kernels[i].empty())
+        throw rf::Error(set_path, "directions[" + std::to_string(i) + "].kernel", "missing, and --kernel set needs it");
+      return set.kernels[i];
+    };
     if (id >= 0) {
       for (size_t i = 0; i < set.ids.size(); ++i)
         if (set.ids[i] == id) {
           const std::string path = !out.empty() ? out : out_dir + "/" + std::to_string(id) + ".exr";
-          rf::with_file(set_path, [&] { render_one(set.dirs[i], id, path); });
+          rf::with_file(set_path, [&] { render_one(set.dirs[i], id, path, spec_of(i)); });
           return;
         }
       throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
@@ -69,14 +85,15 @@ int main(int argc, char** argv) {
     rf::json imgs = rf::json::array();
     for (size_t i = 0; i < set.ids.size(); ++i) {
       const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
-      if (!rf::file_exists(path)) rf::with_file(set_path, [&] { render_one(set.dirs[i], set.ids[i], path); });
+      if (!rf::file_exists(path)) rf::with_file(set_path, [&] { render_one(set.dirs[i], set.ids[i], path, spec_of(i)); });
       imgs.push_back({{"id", set.ids[i]}, {"file", path}, {"theta_rad", rf::theta_of(set.dirs[i])},
                       {"phi_rad", rf::phi_of(set.dirs[i])}});
+      if (per_direction) imgs.back()["kernel"] = spec_of(i);
       if (progress) std::fprintf(stderr, "\rrig-render: %zu / %zu", i + 1, set.ids.size());
     }
     if (progress) std::fprintf(stderr, "\n");
     if (!record.empty()) {
-      rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "sim:" + scene_name}, {"kernel", kernel_name},
+      rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "sim:" + scene_name}, {"kernel", per_direction ? "per direction" : kernel_name},
                    {"width", opt.width}, {"height", opt.height}, {"set", set_path}, {"images", imgs}};
       doc["producer"] = rf::producer(tool.name(), tool.args(), {set_path});
       rf::write_manifest(record, doc, "capture");

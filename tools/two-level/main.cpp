@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   rf::Tool tool("two-level", "Two-level reflectance fields: choose the directions to record with the wide kernel, "
                              "then combine the scaled wide images with the narrow field.");
   std::string set_path, tri_path, out, rule = "paper", wide_path, narrow_images = "images", wide_images, out_dir,
-      scale_mode = "local";
+      scale_mode = "local", kernels = "narrow:4.286,wide";
   double threshold_deg = -1;
   auto* sel = tool.app.add_subcommand("select", "the directions to record with the wide kernel (rf/set/1)");
   auto* comb = tool.app.add_subcommand("combine", "scale the wide images and write the combined field");
@@ -27,10 +27,12 @@ int main(int argc, char** argv) {
   sel->add_option("--rule", rule, "paper: S_0 directions farther than the threshold from every neighbour; density: "
                                   "any direction whose nearest neighbour is farther than the threshold")
       ->check(CLI::IsMember({"paper", "density"}))->capture_default_str();
-  sel->add_option("--threshold-deg", threshold_deg, "paper: 9 (default); density: the narrow kernel's d50%, 4.286");
-  comb->add_option("--wide", wide_path, "the wide directions (from select)")->required();
+  sel->add_option("--threshold-deg", threshold_deg, "paper: the isolation threshold (default 9)");
+  sel->add_option("--kernels", kernels, "density: kernels narrow to wide with the largest local spacing each may "
+                                        "sample, in degrees (the kernels' d50%)")->capture_default_str();
+  comb->add_option("--wide", wide_path, "the directions recorded with another kernel (from select)")->required();
   comb->add_option("--narrow-images", narrow_images, "folder of the narrow images")->capture_default_str();
-  comb->add_option("--wide-images", wide_images, "folder of the wide images")->required();
+  comb->add_option("--wide-images", wide_images, "folder of their images")->required();
   comb->add_option("--out-dir", out_dir, "folder for the combined field's images")->required();
   comb->add_option("--scale", scale_mode, "local: each wide image to its own neighbourhood (the paper's); global: one "
                                           "factor for all (the kernels' brightness ratio); none: as captured")
@@ -40,14 +42,20 @@ int main(int argc, char** argv) {
     const rf::Triangulation tri = rf::read_tri(tri_path);
     if (tri.ids != set.ids) throw rf::Error(tri_path, "", "is not the triangulation of " + set_path);
     if (sel->parsed()) {
-      const rf::WideRule r = rule == "density" ? rf::WideRule::density : rf::WideRule::paper;
-      const double th = (threshold_deg > 0 ? threshold_deg : (r == rf::WideRule::paper ? 9.0 : 4.286)) * M_PI / 180;
       rf::DirectionSet wide;
       wide.convention = set.convention;
       wide.iteration = set.iteration;
-      for (int v : rf::select_wide(tri, set, r, th)) {
+      auto add = [&](int v, const std::string& kernel) {
         wide.ids.push_back(set.ids[v]), wide.dirs.push_back(set.dirs[v]);
-        wide.kernels.push_back("wide"), wide.inserted.push_back(set.inserted[v]);
+        wide.kernels.push_back(kernel), wide.inserted.push_back(set.inserted[v]);
+      };
+      if (rule == "paper") {
+        for (int v : rf::select_wide(tri, set, (threshold_deg > 0 ? threshold_deg : 9.0) * M_PI / 180)) add(v, "wide");
+      } else {
+        const auto ladder = rf::with_file("--kernels", [&] { return rf::parse_kernel_ladder(kernels); });
+        const auto step = rf::kernel_by_density(tri, ladder);
+        for (size_t v = 0; v < step.size(); ++v)
+          if (step[v] > 0) add(static_cast<int>(v), ladder[step[v]].kernel);
       }
       rf::json doc = rf::set_to_json(wide);
       doc["producer"] = rf::producer(tool.name(), tool.args(), {set_path, tri_path});
@@ -56,10 +64,13 @@ int main(int argc, char** argv) {
     }
     const rf::DirectionSet wide = rf::read_set(wide_path);
     std::vector<char> is_wide(set.ids.size(), 0);
-    for (int id : wide.ids) {
-      auto it = std::find(set.ids.begin(), set.ids.end(), id);
-      if (it == set.ids.end()) throw rf::Error(wide_path, "directions", "id " + std::to_string(id) + " is not in " + set_path);
+      std::vector<std::string> other_kernel(set.ids.size());
+    for (size_t w = 0; w < wide.ids.size(); ++w) {
+      auto it = std::find(set.ids.begin(), set.ids.end(), wide.ids[w]);
+      if (it == set.ids.end())
+        throw rf::Error(wide_path, "directions", "id " + std::to_string(wide.ids[w]) + " is not in " + set_path);
       is_wide[it - set.ids.begin()] = 1;
+      other_kernel[it - set.ids.begin()] = wide.kernels[w].empty() ? "wide" : wide.kernels[w];
     }
     // Narrow pixel sums of every direction (for the scale of the wide images), then the combined images.
     std::vector<std::array<double, 3>> sums(set.ids.size());
@@ -94,7 +105,7 @@ int main(int argc, char** argv) {
         for (size_t k = 0; k < w.rgb.size(); ++k) w.rgb[k] = static_cast<float>(w.rgb[k] * s[k % 3]);
         img = std::move(w);
         scales.push_back({{"id", set.ids[i]}, {"scale", s}});
-        combined.kernels[i] = "wide";
+        combined.kernels[i] = other_kernel[i];
       }
       img.attrs["source_kernel"] = img.attrs["kernel"];
       img.attrs["kernel"] = "two-level";
