@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       auto it = kernels.find(spec);
       return it != kernels.end() ? it->second : kernels.emplace(spec, rf::load_kernel(spec)).first->second;
     };
-    if (!per_direction) kernel_name = kernel_for(kernel_name).name;
+    if (!per_direction) kernel_for(kernel_name);  // a bad kernel fails before any work
     const rf::Camera cam;
     const auto format = half ? rf::PixelFormat::half : rf::PixelFormat::float32;
     auto render_one = [&](const rf::Vec3& d, int the_id, const std::string& path, const std::string& spec) {
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     }
     if (progress) std::fprintf(stderr, "\n");
     if (!record.empty()) {
-      rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "sim:" + scene_name}, {"kernel", per_direction ? "per direction" : kernel_name},
+      rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "sim:" + scene_name}, {"kernel", per_direction ? "per direction" : kernel_for(kernel_name).name},
                    {"width", opt.width}, {"height", opt.height}, {"set", set_path}, {"images", imgs}};
       doc["producer"] = rf::producer(tool.name(), tool.args(), {set_path});
       rf::write_manifest(record, doc, "capture");
