@@ -41,16 +41,27 @@ for scene in $SCENES; do
   # adaptive: 48 iterations of 16 from 256, the paper's settings (no tolerance: it runs to 1024)
   A=$W/adaptive-$scene-$RES
   rm -rf "$A"
+  # The pipeline runs the tools through timing wrappers: one line per refine-next and per capture, in order.
+  TB=$W/timed-bin; rm -rf "$TB"; mkdir -p "$TB"; : > "$W/times.log"
+  for t in "$B"/*; do ln -s "$t" "$TB/"; done
+  for t in refine-next rig-render; do
+    rm "$TB/$t"
+    printf '#!/usr/bin/env bash\nexec /usr/bin/time -a -o %q -f "%s %%e" %q "$@"\n' "$W/times.log" "$t" "$B/$t" > "$TB/$t"
+    chmod +x "$TB/$t"
+  done
   t0=$(now)
-  make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=$scene N0=256 ITERATIONS=48 M=16 \
+  make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" BIN="$TB" SCENE=$scene N0=256 ITERATIONS=48 M=16 \
     TOLERANCE=0 WIDTH=$RES HEIGHT=$RES "$A/iter/048/capture.json" "$A/iter/048/tri.json" >/dev/null 2>&1
   total_s=$(echo "$(now) - $t0" | bc)
   for j in 0 8 16 32 48; do
     jj=$(printf %03d $j)
     n=$(jq '.directions | length' "$A/iter/$jj/set.json")
     e=$(evaluate "$A/iter/$jj/tri.json" "$A/images")
-    printf "%-9s %-7s %5d %12.3f %10.5f %10s %10s\n" adaptive $scene $n "$(jq .total_sse <<<"$e")" "$(jq .relative_sse <<<"$e")" - -
-    echo "adaptive,$scene,$n,$(jq .total_sse <<<"$e"),$(jq .relative_sse <<<"$e"),," >> "$CSV"
+    # cumulative to S_j: j refine-next runs and j + 1 captures
+    rs=$(awk -v j=$j '$1 == "refine-next" && ++k <= j { s += $2 } END { printf "%.2f", s }' "$W/times.log")
+    cs=$(awk -v j=$j '$1 == "rig-render" && ++k <= j + 1 { s += $2 } END { printf "%.2f", s }' "$W/times.log")
+    printf "%-9s %-7s %5d %12.3f %10.5f %10s %10s\n" adaptive $scene $n "$(jq .total_sse <<<"$e")" "$(jq .relative_sse <<<"$e")" "$rs" "$cs"
+    echo "adaptive,$scene,$n,$(jq .total_sse <<<"$e"),$(jq .relative_sse <<<"$e"),$rs,$cs" >> "$CSV"
   done
   # refine-next alone, iteration 1 against iteration 47: the cost follows the new images (inner products reused)
   for j in 1 47; do
