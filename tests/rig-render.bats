@@ -11,13 +11,14 @@ load helpers
   [[ "$output" == *"mirror-sphere"* ]]
 }
 
-@test "rig-render: one direction, linear and normalised to unit source power" {
+@test "rig-render: one direction; the empty scene is black, a lit one is not" {
   rig-render --scene diffuse-sphere --kernel wide --theta-deg 79 --phi-deg 0 --width 33 --height 33 -o d.exr
-  rig-render --scene empty --theta-deg 10 --width 8 --height 8 -o e.exr
-  # the empty scene is black: its SSE against anything equals that thing's sum of squares
-  run sse-eval --render d.exr --against d.exr
-  [ "$status" -eq 0 ]
-  close "$(echo "$output" | jq .total_sse)" 0 0
+  rig-render --scene empty --theta-deg 79 --width 33 --height 33 -o e.exr
+  # |e - d|^2 / |d|^2 = 1 exactly when e is black everywhere (and d is not)
+  close "$(sse-eval --render e.exr --against d.exr | jq .relative_sse)" 1 1e-12
+  # the same direction renders the same bytes (deterministic, whatever the threads)
+  RF_THREADS=1 rig-render --scene diffuse-sphere --kernel wide --theta-deg 79 --phi-deg 0 --width 33 --height 33 -o d1.exr
+  cmp d.exr d1.exr
 }
 
 @test "rig-render: a set, with a capture manifest; a re-run skips what is there" {
