@@ -19,13 +19,16 @@ LAST := $(call it,$(ITERATIONS))
 FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
+PIPELINE := adaptive
+SESSION_VARS := N0 M MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA WIDTH HEIGHT BOX SCHEME \
+  REF_N REF_SEED
 FIELD_TRI = $(FINAL_TRI)
 FIELD_CAPTURE = $(FINAL_CAPTURE)
 include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
 
 all: $(RENDER) $(EVAL)
 
-$(SESSION)/iter/000/set.json:
+$(SESSION)/iter/000/set.json: | $(SESSION_JSON)
 	@mkdir -p $(@D)
 	cd $(SESSION) && $(BIN)/fixed-pattern -n $(N0) --seed $(SEED) --kernel $(KERNEL) -o $(call in_session,$@)
 

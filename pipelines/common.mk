@@ -72,3 +72,20 @@ $(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE)
 	@mkdir -p $(@D)
 	cd $(SESSION) && $(BIN)/sse-eval $(call in_session,$<) --images images --reference $(call in_session,$(REF_SET)) \
 	  --reference-images ref/images --box $(BOX) --scheme $(SCHEME) -q -o $(call in_session,$@)
+
+# session.json records the settings a session was started with; a later run with other settings (which Make
+# would otherwise mix with the files already there) stops with one line saying which differ. SESSION_VARS: the
+# settings that change results, set by the including pipeline. Lights (MAP, ROTATE_DEG) may differ per run, and
+# ITERATIONS may grow to extend a session.
+SESSION_JSON := $(SESSION)/session.json
+session_params := $(shell jq -cn '$$ARGS.named' $(foreach v,$(SESSION_VARS),--arg $(v) '$($(v))'))
+ifneq ($(wildcard $(SESSION_JSON)),)
+session_diff := $(shell jq -r --argjson now '$(session_params)' '.parameters | to_entries | map(select(.value != $$now[.key])) | map("\(.key)=\(.value) (now \($$now[.key]))") | join(", ")' $(SESSION_JSON) 2>&1)
+ifneq ($(session_diff),)
+$(error $(SESSION_JSON): the session was started with $(session_diff); use another SESSION or the same settings)
+endif
+endif
+
+$(SESSION_JSON):
+	@mkdir -p $(@D)
+	jq -n --arg pipeline $(PIPELINE) --argjson p '$(session_params)' '{schema: "rf/session/1", pipeline: $$pipeline, parameters: $$p}' > $@.tmp && mv $@.tmp $@

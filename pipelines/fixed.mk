@@ -10,13 +10,15 @@ SESSION ?= session
 SET := $(SESSION)/iter/000/set.json
 TRI := $(SESSION)/iter/000/tri.json
 CAPTURE := $(SESSION)/iter/000/capture.json
+PIPELINE := fixed
+SESSION_VARS := N SEED MODE SCENE KERNEL CAMERA WIDTH HEIGHT BOX SCHEME REF_N REF_SEED
 FIELD_TRI = $(TRI)
 FIELD_CAPTURE = $(CAPTURE)
 include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
 
 all: $(RENDER) $(EVAL)
 
-$(SET):
+$(SET): | $(SESSION_JSON)
 	@mkdir -p $(@D)
 	cd $(SESSION) && $(BIN)/fixed-pattern -n $(N) --seed $(SEED) --mode $(MODE) --kernel $(KERNEL) -o $(call in_session,$@)
 

@@ -45,3 +45,16 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
     diff -r --exclude='.*.tmp.*' k ref  # a temporary left by the kill is harmless: it is never read
   done
 }
+
+@test "fixed.mk: a re-run with other settings stops, naming them, and changes nothing" {
+  fixed SESSION=s N=32 >/dev/null 2>&1
+  jq -e '.schema == "rf/session/1" and .parameters.N == "32"' s/session.json
+  cp -r s before
+  run fixed SESSION=s N=40
+  [ "$status" -ne 0 ]
+  [[ "$output" == *"s/session.json: the session was started with N=32 (now 40); use another SESSION or the same settings"* ]]
+  diff -r s before
+  run fixed SESSION=s N=32 ROTATE_DEG=30 LIGHT=turned   # another light in the same session is fine
+  [ "$status" -eq 0 ]
+  [ -s s/light/turned.json ]
+}
