@@ -40,20 +40,19 @@ int main(int argc, char** argv) {
     auto prep = [&](const std::string& path, const rf::Image* like) {
       return rf::crop_and_box(rf::read_field_image(path, like), roi, box, path);
     };
-    auto finish = [&](double total, double ref_ss, long pixels, const rf::Image& any) {
+    auto finish = [&](double total, double ref_ss, long pixels) {
       doc["total_sse"] = total;
       doc["relative_sse"] = ref_ss > 0 ? rf::json(total / ref_ss) : rf::json(nullptr);
       doc["pixels"] = pixels;
       doc["roi"] = roi.w ? std::vector<int>{roi.x, roi.y, roi.w, roi.h} : std::vector<int>{0, 0, 0, 0};
       if (ref_ss == 0) std::fprintf(stderr, "sse-eval: the references are all black: relative error undefined\n");
-      (void)any;
     };
     if (!render.empty() || !against.empty()) {
       if (render.empty() || against.empty()) throw rf::Error("", "", "--render and --against go together");
       const rf::Image b = prep(against, nullptr), a = rf::crop_and_box(rf::read_field_image(render), roi, box, render);
       if (a.width != b.width || a.height != b.height) throw rf::Error(render, "", "differs in size from " + against);
       doc["mode"] = "images";
-      finish(rf::sse(a, b), rf::sum_squares(b), static_cast<long>(a.width) * a.height, a);
+      finish(rf::sse(a, b), rf::sum_squares(b), static_cast<long>(a.width) * a.height);
       doc["producer"] = rf::producer(tool.name(), tool.args(), {render, against});
       rf::write_manifest(out, doc, "eval");
       return;
@@ -114,7 +113,7 @@ int main(int argc, char** argv) {
     doc["per_direction"] = per;
     doc["max_sse"] = mx;
     doc["references"] = nref;
-    finish(total, ss, static_cast<long>(first.width) * first.height, first);
+    finish(total, ss, static_cast<long>(first.width) * first.height);
     doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path, ref_set});
     rf::write_manifest(out, doc, "eval");
   });
