@@ -30,7 +30,7 @@ setup() {
   jq -e '.totals.dropped_fraction[0] > 0.1 and .totals.dropped_fraction[0] < 0.3' w.json
 }
 
-@test "weights: a constant map gives 2 pi in total and each k is the integral of lambda" {
+@test "weights: a constant map gives 2 pi in total, rotated or not" {
   make-test-exr const.exr 256 128 const 1 1 1
   weights tri.json --map const.exr --scheme planar -o w.json
   close "$(jq '[.weights[].k[0]] | add' w.json)" 6.283185307179586 1e-12

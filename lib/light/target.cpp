@@ -101,7 +101,7 @@ LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map
           const float* px = map.at(x, y);
           for (int p = 0; p < np; ++p) {
             const Vec3& m = parts[p].dir;
-            const Vec3 d(cr * m.x() - sr * m.y(), sr * m.x() + cr * m.y(), m.z());
+            const Vec3 d = rotate_about_z(m, cr, sr);
             Rgb lw;
             for (int c = 0; c < 3; ++c) lw[c] = how.scale * px[c] * parts[p].solid_angle;
             if (d.z() < 0) {

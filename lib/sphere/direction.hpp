@@ -21,6 +21,11 @@ inline double phi_of(const Vec3& d) {
 }
 inline double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
+// d turned about the vertical axis by the angle whose cosine and sine are given (phi grows by that angle).
+inline Vec3 rotate_about_z(const Vec3& d, double cos_a, double sin_a) {
+  return Vec3(cos_a * d.x() - sin_a * d.y(), sin_a * d.x() + cos_a * d.y(), d.z());
+}
+
 // det(a, b, c) computed from differences, accurate for tiny triangles of unit vectors.
 inline double det3(const Vec3& a, const Vec3& b, const Vec3& c) { return a.dot((b - a).cross(c - a)); }
 

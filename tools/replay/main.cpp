@@ -27,19 +27,17 @@ int main(int argc, char** argv) {
       if (id >= 0 && set.ids[i] != id) continue;
       const int k = rf::nearest(src, set.dirs[i]);
       const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
-      if (!rf::file_exists(path) || !record.empty()) {
+      if (!rf::file_exists(path)) {
         rf::Image img = rf::read_source_image(src, k);
         width = img.width, height = img.height;
-        if (!rf::file_exists(path)) {
-          img.attrs["id"] = std::to_string(set.ids[i]);
-          img.attrs["kernel"] = src.kernel;
-          img.attrs["theta_rad"] = rf::attr_number(rf::theta_of(src.dirs[k]));
-          img.attrs["phi_rad"] = rf::attr_number(rf::phi_of(src.dirs[k]));
-          img.attrs["requested_theta_rad"] = rf::attr_number(rf::theta_of(set.dirs[i]));
-          img.attrs["requested_phi_rad"] = rf::attr_number(rf::phi_of(set.dirs[i]));
-          img.attrs["convention"] = src.convention;
-          rf::write_exr(path, img, rf::PixelFormat::float32);
-        }
+        img.attrs["id"] = std::to_string(set.ids[i]);
+        img.attrs["kernel"] = src.kernel;
+        img.attrs["theta_rad"] = rf::attr_number(rf::theta_of(src.dirs[k]));
+        img.attrs["phi_rad"] = rf::attr_number(rf::phi_of(src.dirs[k]));
+        img.attrs["requested_theta_rad"] = rf::attr_number(rf::theta_of(set.dirs[i]));
+        img.attrs["requested_phi_rad"] = rf::attr_number(rf::phi_of(set.dirs[i]));
+        img.attrs["convention"] = src.convention;
+        rf::write_exr(path, img, rf::PixelFormat::float32);
       }
       imgs.push_back({{"id", set.ids[i]}, {"file", path}, {"theta_rad", rf::theta_of(src.dirs[k])},
                       {"phi_rad", rf::phi_of(src.dirs[k])}, {"source_id", src.ids[k]},
@@ -47,6 +45,10 @@ int main(int argc, char** argv) {
     }
     if (imgs.empty()) throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
     if (record.empty()) return;
+    if (width == 0) {  // every image was there already: the size from one of them
+      const rf::Image one = rf::read_exr(imgs[0]["file"].get<std::string>());
+      width = one.width, height = one.height;
+    }
     rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "replay:" + source}, {"kernel", src.kernel},
                  {"width", width}, {"height", height}, {"set", set_path}, {"images", imgs}};
     doc["producer"] = rf::producer(tool.name(), tool.args(), {source, set_path});

@@ -112,8 +112,7 @@ int main(int argc, char** argv) {
           rf::DirectionalLight d{rf::parse_direction(e, f), {e["rgb"][0], e["rgb"][1], e["rgb"][2]}};
           for (double c : d.rgb)
             if (!std::isfinite(c)) throw rf::Error("", f + ".rgb", "is not finite");
-          const double c = std::cos(rotate_deg * M_PI / 180), s = std::sin(rotate_deg * M_PI / 180);
-          d.dir = rf::Vec3(c * d.dir.x() - s * d.dir.y(), s * d.dir.x() + c * d.dir.y(), d.dir.z());
+          d.dir = rf::rotate_about_z(d.dir, std::cos(rotate_deg * M_PI / 180), std::sin(rotate_deg * M_PI / 180));
           for (double& v : d.rgb) v *= scale;
           lights.push_back(d);
         }
