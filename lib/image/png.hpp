@@ -1,0 +1,26 @@
+// 8-bit sRGB PNG for looking at results (reports, the viewer's tests): linear float RGB tone-mapped by an
+// exposure in stops, clamped, encoded with the sRGB curve. PNG I/O is libpng's simplified API.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "image/exr.hpp"
+
+namespace rf {
+
+struct Png8 {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;  // width*height*3, top row first
+};
+
+float linear_to_srgb(float v);  // v in [0, 1]
+// code = round(255 * srgb(clamp(linear * 2^exposure_stops, 0, 1)))
+Png8 tonemap_srgb8(const Image& img, double exposure_stops);
+// Stops that put the given percentile of the pixels' largest channel at 1 (for --auto exposure).
+double auto_exposure(const Image& img, double percentile);
+
+void write_png(const std::string& path, const Png8& img);  // atomic, like every output
+Png8 read_png(const std::string& path);                    // any PNG, as 8-bit RGB
+
+}  // namespace rf
