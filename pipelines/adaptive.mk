@@ -30,20 +30,20 @@ all: $(RENDER) $(EVAL)
 
 $(SESSION)/iter/000/set.json: | $(SESSION_JSON)
 	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/fixed-pattern -n $(N0) --seed $(SEED) --kernel $(KERNEL) -o $(call in_session,$@)
+	$(step) $(BIN)/fixed-pattern -n $(N0) --seed $(SEED) --kernel $(KERNEL) -o $(call in_session,$@)
 
 # Per iteration j: capture and triangulate S_j; refine-next writes errors and inner products of j, then S_j+1.
 define iteration
 $(SESSION)/iter/$(call it,$(1))/capture.json: $(SESSION)/iter/$(call it,$(1))/set.json
 	@mkdir -p $(SESSION)/images
-	cd $(SESSION) && $$(call capture,iter/$(call it,$(1))/set.json,images,iter/$(call it,$(1))/capture.json)
+	$$(step) $$(call capture,iter/$(call it,$(1))/set.json,images,iter/$(call it,$(1))/capture.json)
 
 $(SESSION)/iter/$(call it,$(1))/tri.json: $(SESSION)/iter/$(call it,$(1))/set.json
-	cd $(SESSION) && $(BIN)/triangulate iter/$(call it,$(1))/set.json -o iter/$(call it,$(1))/tri.json
+	$$(step) $(BIN)/triangulate iter/$(call it,$(1))/set.json -o iter/$(call it,$(1))/tri.json
 
 $(SESSION)/iter/$(call it,$(2))/set.json: $(SESSION)/iter/$(call it,$(1))/tri.json $(SESSION)/iter/$(call it,$(1))/capture.json $(if $(filter 0,$(1)),,$(SESSION)/iter/$(call it,$(shell echo $$(($(1) - 1))))/errors.json)
 	@mkdir -p $$(@D)
-	cd $(SESSION) && $(BIN)/refine-next iter/$(call it,$(1))/set.json --tri iter/$(call it,$(1))/tri.json --images images \
+	$(RF_ROOT)/pipelines/step $(SESSION) $$(call in_session,$$@) $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(call it,$(1))/set.json --tri iter/$(call it,$(1))/tri.json --images images \
 	  -m $(M) --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(call it,$(shell echo $$(($(1) - 1))))/inner.json \
 	  --previous-errors iter/$(call it,$(shell echo $$(($(1) - 1))))/errors.json \
@@ -55,10 +55,10 @@ $(foreach j,$(filter-out $(ITERATIONS),$(ITERS)),$(eval $(call iteration,$(j),$(
 
 $(FINAL_CAPTURE): $(FINAL_SET)
 	@mkdir -p $(SESSION)/images
-	cd $(SESSION) && $(call capture,$(call in_session,$<),images,$(call in_session,$@))
+	$(step) $(call capture,$(call in_session,$<),images,$(call in_session,$@))
 
 $(FINAL_TRI): $(FINAL_SET)
-	cd $(SESSION) && $(BIN)/triangulate $(call in_session,$<) -o $(call in_session,$@)
+	$(step) $(BIN)/triangulate $(call in_session,$<) -o $(call in_session,$@)
 
 summary: all
 	@jq -r '"adaptive   \(.directions | length) directions after \(.iteration) iterations from \([.directions[] | select(.iteration == 0)] | length)" + (if .stopped then ", stopped: \(.stopped)" else "" end)' $(FINAL_SET)
@@ -82,22 +82,22 @@ TWO_LEVEL_RENDER := $(SESSION)/renders/$(LIGHT)-two-level.exr
 
 $(WIDE_SET): $(FINAL_SET) $(FINAL_TRI)
 	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/two-level select $(call in_session,$(FINAL_SET)) --tri $(call in_session,$(FINAL_TRI)) \
+	$(step) $(BIN)/two-level select $(call in_session,$(FINAL_SET)) --tri $(call in_session,$(FINAL_TRI)) \
 	  --rule $(WIDE_RULE) --threshold-deg $(WIDE_THRESHOLD_DEG) --kernels $(KERNELS) -o $(call in_session,$@)
 
 $(WIDE_CAPTURE): $(WIDE_SET)
 	@mkdir -p $(SESSION)/two-level/wide-images
-	cd $(SESSION) && $(subst --kernel $(KERNEL),--kernel set,$(call capture,$(call in_session,$<),two-level/wide-images,$(call in_session,$@)))
+	$(step) $(subst --kernel $(KERNEL),--kernel set,$(call capture,$(call in_session,$<),two-level/wide-images,$(call in_session,$@)))
 
 $(TWO_LEVEL): $(FINAL_SET) $(FINAL_TRI) $(FINAL_CAPTURE) $(WIDE_SET) $(WIDE_CAPTURE)
 	@mkdir -p $(SESSION)/two-level/images
-	cd $(SESSION) && $(BIN)/two-level combine $(call in_session,$(FINAL_SET)) --tri $(call in_session,$(FINAL_TRI)) \
+	$(step) $(BIN)/two-level combine $(call in_session,$(FINAL_SET)) --tri $(call in_session,$(FINAL_TRI)) \
 	  --wide $(call in_session,$(WIDE_SET)) --narrow-images images --wide-images two-level/wide-images \
 	  --out-dir two-level/images -o $(call in_session,$@)
 
 $(TWO_LEVEL_RENDER): $(WEIGHTS) $(TWO_LEVEL)
 	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/relight $(call in_session,$<) --images two-level/images -q -o $(call in_session,$@)
+	$(step) $(BIN)/relight $(call in_session,$<) --images two-level/images -q -o $(call in_session,$@)
 
 two-level: $(TWO_LEVEL_RENDER)
 .PHONY: two-level

@@ -27,13 +27,15 @@ ROTATE_DEG ?= 0
 REF_N ?= 1000
 REF_SEED ?= 1000
 
-# Tools run inside the session folder, so the paths manifests record are relative to it.
+# Tools run inside the session folder, so the paths manifests record are relative to it. Each runs through
+# pipelines/step, which also logs its time in SESSION/log/<target>.json (the report's timings).
 in_session = $(patsubst $(SESSION)/%,%,$(1))
+step = $(RF_ROOT)/pipelines/step $(SESSION) $(call in_session,$@) --
 RENDER_FLAGS = --scene $(SCENE) --kernel $(KERNEL) --width $(WIDTH) --height $(HEIGHT)
 # $(call capture,set,image folder,manifest): every image of the set not yet there, then the manifest (written
 # last, so it means all images are there). The rig is one physical thing: captures take its lock.
 ifeq ($(CAMERA),sim)
-capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) -q --record $(3)
+capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) --record $(3)
 else
 capture = flock rig.lock $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
 endif
@@ -52,26 +54,26 @@ $(ENV): $(MAP)
 
 $(WEIGHTS): $(FIELD_TRI) $(ENV)
 	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/weights $(call in_session,$<) --map $(call in_session,$(ENV)) --rotate-deg $(ROTATE_DEG) \
+	$(step) $(BIN)/weights $(call in_session,$<) --map $(call in_session,$(ENV)) --rotate-deg $(ROTATE_DEG) \
 	  --scheme $(SCHEME) -o $(call in_session,$@)
 
 $(RENDER): $(WEIGHTS) $(FIELD_CAPTURE)
 	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/relight $(call in_session,$<) --images images -q -o $(call in_session,$@)
+	$(step) $(BIN)/relight $(call in_session,$<) --images images -q -o $(call in_session,$@)
 
 # The dense reference: REF_N directions captured with the same scene, kernel and camera.
 $(REF_SET):
 	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/fixed-pattern -n $(REF_N) --seed $(REF_SEED) --kernel $(KERNEL) -o $(call in_session,$@)
+	$(step) $(BIN)/fixed-pattern -n $(REF_N) --seed $(REF_SEED) --kernel $(KERNEL) -o $(call in_session,$@)
 
 $(REF_CAPTURE): $(REF_SET)
 	@mkdir -p $(SESSION)/ref/images
-	cd $(SESSION) && $(call capture,$(call in_session,$<),ref/images,$(call in_session,$@))
+	$(step) $(call capture,$(call in_session,$<),ref/images,$(call in_session,$@))
 
 $(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE)
 	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/sse-eval $(call in_session,$<) --images images --reference $(call in_session,$(REF_SET)) \
-	  --reference-images ref/images --box $(BOX) --scheme $(SCHEME) -q -o $(call in_session,$@)
+	$(step) $(BIN)/sse-eval $(call in_session,$<) --images images --reference $(call in_session,$(REF_SET)) \
+	  --reference-images ref/images --box $(BOX) --scheme $(SCHEME) -o $(call in_session,$@)
 
 # session.json records the settings a session was started with; a later run with other settings (which Make
 # would otherwise mix with the files already there) stops with one line saying which differ. SESSION_VARS: the

@@ -20,14 +20,14 @@ all: $(RENDER) $(EVAL)
 
 $(SET): | $(SESSION_JSON)
 	@mkdir -p $(@D)
-	cd $(SESSION) && $(BIN)/fixed-pattern -n $(N) --seed $(SEED) --mode $(MODE) --kernel $(KERNEL) -o $(call in_session,$@)
+	$(step) $(BIN)/fixed-pattern -n $(N) --seed $(SEED) --mode $(MODE) --kernel $(KERNEL) -o $(call in_session,$@)
 
 $(CAPTURE): $(SET)
 	@mkdir -p $(SESSION)/images
-	cd $(SESSION) && $(call capture,$(call in_session,$<),images,$(call in_session,$@))
+	$(step) $(call capture,$(call in_session,$<),images,$(call in_session,$@))
 
 $(TRI): $(SET)
-	cd $(SESSION) && $(BIN)/triangulate $(call in_session,$<) -o $(call in_session,$@)
+	$(step) $(BIN)/triangulate $(call in_session,$<) -o $(call in_session,$@)
 
 summary: all
 	@jq -r '"pattern    \(.directions | length) directions (\(.pattern.mode) mode, \(.pattern.charges) charges, seed \(.pattern.seed)): " + "nearest neighbour min \(.pattern.min_nn_rad * 57.29577951308232 * 1000 | round / 1000)°, mean \(.pattern.mean_nn_rad * 57.29577951308232 * 1000 | round / 1000)°, Coulomb energy \(.pattern.energy * 1000 | round / 1000)"' $(SET)

@@ -16,6 +16,20 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   [[ "$output" == *"Nothing to be done"* ]]
 }
 
+@test "adaptive.mk: every step logs its time; each iteration prints progress with the time left" {
+  RF_PROGRESS=1 run --separate-stderr adaptive SESSION=s N0=32 ITERATIONS=3 M=4 TOLERANCE=0
+  [ "$status" -eq 0 ]
+  # one line per finished iteration, the estimate from the mean iteration time so far
+  [ "$(grep -c '^progress: iteration [1-3] of 3 done' <<<"$stderr")" -eq 3 ]
+  [[ "$stderr" == *"progress: iteration 1 of 3 done, "*" s in iterations so far, about "*" s left"* ]]
+  [[ "$stderr" == *"progress: iteration 3 of 3 done, "*"capture of the last set next"* ]]
+  # a log per target, with the command; the times are positive and below the whole run's
+  for t in iter/000/set.json iter/000/capture.json iter/002/tri.json iter/003/set.json eval/ref.json renders/studio.exr; do
+    jq -e --arg t "$t" '.target == $t and .seconds > 0 and .seconds < 600 and (.command | length) > 0' "s/log/$t.json"  # the log of TARGET is log/TARGET.json
+  done
+  jq -e '.command | test("rig-render")' s/log/iter/001/capture.json.json
+}
+
 @test "adaptive.mk: killed anywhere, it resumes without re-capturing and ends byte-identical" {
   adaptive SESSION=ref N0=64 ITERATIONS=5 M=8 TOLERANCE=0 >/dev/null 2>&1
   for delay in 0.3 0.8 1.5 2.5; do
@@ -27,14 +41,14 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
     after=$(find k/images -name '*.exr' -printf '%f %T@\n' | sort)
     # images captured before the kill were not captured again
     [ -z "$(comm -23 <(echo "$before") <(echo "$after"))" ]
-    diff -r --exclude='.*.tmp.*' --exclude=rig.lock k ref
+    diff -r --exclude='.*.tmp.*' --exclude=rig.lock --exclude=log k ref
   done
 }
 
 @test "adaptive.mk: make -j2 gives the same session" {
   adaptive SESSION=a N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
   adaptive -j2 SESSION=b N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
-  diff -r --exclude=rig.lock a b
+  diff -r --exclude=rig.lock --exclude=log a b
 }
 
 @test "adaptive.mk: models only what the scene needs: the diffuse sphere stops far earlier than the bottle" {

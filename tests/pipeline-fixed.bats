@@ -26,11 +26,11 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   run fixed SESSION=a N=64
   [[ "$output" != *"fixed-pattern"* && "$output" != *"triangulate"* && "$output" != *"rig-render"* ]]
   [[ "$output" == *"bin/weights"* && "$output" == *"bin/relight"* ]]  # only the weights and what needs them
-  diff -r a ref
+  diff -r --exclude=log a ref
   rm a/images/7.exr a/iter/000/capture.json
   run fixed SESSION=a N=64
   [[ "$output" == *"rig-render"* && "$output" != *"fixed-pattern"* ]]  # the capture re-takes the lost image
-  diff -r a ref
+  diff -r --exclude=log a ref
 }
 
 @test "fixed.mk: killed while running, a re-run resumes and ends identical to an uninterrupted run" {
@@ -42,7 +42,7 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
     # nothing half-written: every manifest present parses
     for f in $(find k -name '*.json' 2>/dev/null); do jq -e . "$f" >/dev/null; done
     fixed SESSION=k N=600 >/dev/null 2>&1
-    diff -r --exclude='.*.tmp.*' k ref  # a temporary left by the kill is harmless: it is never read
+    diff -r --exclude='.*.tmp.*' --exclude=log k ref  # a temporary left by the kill is harmless: it is never read
   done
 }
 
@@ -53,7 +53,7 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   run fixed SESSION=s N=40
   [ "$status" -ne 0 ]
   [[ "$output" == *"s/session.json: the session was started with N=32 (now 40); use another SESSION or the same settings"* ]]
-  diff -r s before
+  diff -r --exclude=log s before
   run fixed SESSION=s N=32 ROTATE_DEG=30 LIGHT=turned   # another light in the same session is fine
   [ "$status" -eq 0 ]
   [ -s s/light/turned.json ]

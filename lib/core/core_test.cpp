@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
+#include "core/progress.hpp"
 
 namespace rf {
 namespace {
@@ -74,6 +75,13 @@ TEST(Manifest, ValidationNamesTheFieldPath) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), dir + "/wrong.json: schema: is \"rf/tri/1\"; expected rf/set/1");
   }
+}
+
+TEST(Progress, TimeLeftIsTheMeanTimePerItemTimesWhatRemains) {
+  EXPECT_EQ(Progress::time_left(10, 0, 100), "");                 // nothing done yet: no estimate
+  EXPECT_EQ(Progress::time_left(10, 25, 100), "about 30 s left");  // 0.4 s each, 75 to go
+  EXPECT_EQ(Progress::time_left(100, 10, 100), "about 15 min 00 s left");
+  EXPECT_EQ(Progress::time_left(3600, 1, 3), "about 2 h 00 min left");
 }
 
 }  // namespace

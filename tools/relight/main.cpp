@@ -1,12 +1,11 @@
 // relight: the field in a target light, I = sum_i k_i I_i (paper Eq. 4); or a point light turning about the
 // vertical axis (Fig. 4), one numbered EXR per step.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
+#include "core/progress.hpp"
 #include "core/tool.hpp"
 #include "field/field.hpp"
 #include "light/interpolation.hpp"
@@ -31,7 +30,6 @@ int main(int argc, char** argv) {
   return tool.run(argc, argv, [&] {
     const int threads = rf::thread_count();
     const auto format = half ? rf::PixelFormat::half : rf::PixelFormat::float32;
-    const bool progress = !quiet && isatty(2);
     std::string kind;
     const rf::json doc = rf::read_manifest(in, {"weights", "tri"}, &kind);
     if (kind == "weights") {
@@ -39,10 +37,11 @@ int main(int argc, char** argv) {
       std::vector<rf::WeightedImage> terms;
       for (const auto& w : doc["weights"])
         terms.push_back({rf::image_path(images, w["id"].get<int>()), {w["k"][0], w["k"][1], w["k"][2]}});
-      const rf::Image img = rf::weighted_sum(terms, threads, [&](size_t done, size_t total) {
-        if (progress) std::fprintf(stderr, "\rrelight: %zu / %zu images", done, total);
-      });
-      if (progress) std::fprintf(stderr, "\n");
+      rf::Image img;
+      {
+        rf::Progress p(tool.name(), "images", terms.size(), quiet);
+        img = rf::weighted_sum(terms, threads, [&](size_t done, size_t) { p.update(done); });
+      }
       rf::write_exr(out, img, format);
       return;
     }
@@ -52,6 +51,7 @@ int main(int argc, char** argv) {
     const rf::Locator loc(t);
     const rf::Scheme scheme = rf::parse_scheme(scheme_s);
     const int frames = static_cast<int>(std::floor((seq[2] - seq[1]) / seq[3] + 1e-9)) + 1;
+    rf::Progress progress(tool.name(), "frames", frames, quiet);
     for (int f = 0; f < frames; ++f) {
       const rf::Vec3 d = rf::dir_from_theta_phi(seq[0] * M_PI / 180, (seq[1] + f * seq[3]) * M_PI / 180);
       const rf::Lambda l = rf::lambda_at(loc, d, scheme);
@@ -61,8 +61,7 @@ int main(int argc, char** argv) {
       char name[32];
       std::snprintf(name, sizeof name, "/frame_%04d.exr", f);
       rf::write_exr(out_dir + name, rf::weighted_sum(terms, threads), format);
-      if (progress) std::fprintf(stderr, "\rrelight: frame %d / %d", f + 1, frames);
+      progress.update(f + 1);
     }
-    if (progress) std::fprintf(stderr, "\n");
   });
 }

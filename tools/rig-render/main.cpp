@@ -1,5 +1,4 @@
 // rig-render: the virtual rig's camera image for one light direction, or for every direction of a set.
-#include <unistd.h>
 
 #include <map>
 
@@ -8,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
+#include "core/progress.hpp"
 #include "core/tool.hpp"
 #include "rig/scene.hpp"
 #include "sphere/direction_set.hpp"
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
       throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
     }
     if (out_dir.empty()) throw rf::Error("", "", "--set without --id needs --out-dir");
-    const bool progress = !quiet && isatty(2);
+    rf::Progress progress(tool.name(), "images", set.ids.size(), quiet);
     rf::json imgs = rf::json::array();
     for (size_t i = 0; i < set.ids.size(); ++i) {
       const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
@@ -89,9 +89,8 @@ int main(int argc, char** argv) {
       imgs.push_back({{"id", set.ids[i]}, {"file", path}, {"theta_rad", rf::theta_of(set.dirs[i])},
                       {"phi_rad", rf::phi_of(set.dirs[i])}});
       if (per_direction) imgs.back()["kernel"] = spec_of(i);
-      if (progress) std::fprintf(stderr, "\rrig-render: %zu / %zu", i + 1, set.ids.size());
+      progress.update(i + 1);
     }
-    if (progress) std::fprintf(stderr, "\n");
     if (!record.empty()) {
       rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "sim:" + scene_name}, {"kernel", per_direction ? "per direction" : kernel_for(kernel_name).name},
                    {"width", opt.width}, {"height", opt.height}, {"set", set_path}, {"images", imgs}};

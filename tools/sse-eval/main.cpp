@@ -1,12 +1,12 @@
 // sse-eval: the error of a reflectance field against a dense reference set (paper section 8.3.1, Figs. 6-7), or of
 // one rendering against another in the same light.
-#include <unistd.h>
 
 #include <cstdio>
 #include <future>
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
+#include "core/progress.hpp"
 #include "core/tool.hpp"
 #include "field/field.hpp"
 #include "light/interpolation.hpp"
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     const size_t nref = refs.ids.size();
     std::vector<double> errs(nref), ref_ss(nref);
     const int threads = rf::thread_count();
-    const bool progress = !quiet && isatty(2);
+    rf::Progress progress(tool.name(), "references", nref, quiet);
     rf::set_exr_threads(0);
     for (size_t start = 0; start < nref; start += threads) {
       std::vector<std::future<void>> jobs;
@@ -96,9 +96,8 @@ int main(int argc, char** argv) {
           ref_ss[r] = rf::sum_squares(ref);
         }));
       for (auto& j : jobs) j.get();
-      if (progress) std::fprintf(stderr, "\rsse-eval: %zu / %zu references", std::min(nref, start + threads), nref);
+      progress.update(std::min(nref, start + threads));
     }
-    if (progress) std::fprintf(stderr, "\n");
     rf::json per = rf::json::array();
     double total = 0, ss = 0, mx = 0;
     for (size_t r = 0; r < nref; ++r) {
