@@ -3,6 +3,7 @@
 #   make test     install what is missing, build, run the unit tests and the bats suites
 #   make bench    benchmarks (time, memory and error side by side); never part of make test
 #   make demo     an adaptive session on the virtual rig against a fixed pattern of the same count
+#   make report   an HTML page of a session's plots and renders (SESSION=dir; default the demo's)
 #   make clean
 SHELL := bash
 .SHELLFLAGS := -euo pipefail -c
@@ -93,8 +94,14 @@ demo: deps
 	$(MAKE) --no-print-directory all
 	$(MAKE) --no-print-directory -f pipelines/demo.mk SESSION=$(DEMO_SESSION) summary
 
+# make report [SESSION=dir]: one HTML page with the plots and renders of a session (default: the demo's)
+SESSION ?= $(DEMO_SESSION)
+report: deps
+	$(MAKE) --no-print-directory all
+	$(MAKE) --no-print-directory -f pipelines/report.mk SESSION=$(SESSION)
+
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive demo clean
+.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive demo report clean
 -include $(shell find build -name '*.d' 2>/dev/null)

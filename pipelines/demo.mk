@@ -1,5 +1,5 @@
-# The demo: an adaptive acquisition on the virtual rig against a fixed pattern of the same count, both evaluated
-# against the same dense reference and relit in a real environment map.
+# The demo: an adaptive acquisition on the virtual rig (and its two-level field) against a fixed pattern of the
+# same count, both evaluated against the same dense reference and relit in real environment maps; then the report.
 #   make -f pipelines/demo.mk SESSION=demo-session [SCENE=bottle] [N0=64] [ITERATIONS=8] [M=16]
 SHELL := bash
 .SHELLFLAGS := -euo pipefail -c
@@ -16,7 +16,7 @@ COMMON := SCENE=$(SCENE) WIDTH=$(RES) HEIGHT=$(RES) REF_N=$(REF_N)
 
 summary:
 	@$(MAKE) --no-print-directory -s -f $(RF_ROOT)/pipelines/adaptive.mk SESSION=$(SESSION)/adaptive $(COMMON) \
-	  N0=$(N0) ITERATIONS=$(ITERATIONS) M=$(M) TOLERANCE=0 all
+	  N0=$(N0) ITERATIONS=$(ITERATIONS) M=$(M) TOLERANCE=0 all two-level
 	@$(MAKE) --no-print-directory -s -f $(RF_ROOT)/pipelines/fixed.mk SESSION=$(SESSION)/fixed $(COMMON) N=$(N_TOTAL) all
 	@echo "demo: the $(SCENE) on the virtual rig, narrow kernel, $(RES)x$(RES), against $(REF_N) reference directions"
 	@printf "%-10s %7s %14s %12s %s\n" method images "total SSE" relative "relit image"
@@ -28,7 +28,9 @@ summary:
 	done
 	@jq -r '"adaptive: \(.directions | length) directions, \([.directions[] | select(.iteration > 0)] | length) inserted in \(.iteration) iterations" + (if .stopped then " (stopped: \(.stopped))" else "" end)' \
 	  $(SESSION)/adaptive/iter/$(shell printf %03d $(ITERATIONS))/set.json
-	@echo "files: $(SESSION)/adaptive/iter/*/{set,tri,capture,errors}.json (the choices of each iteration and why),"
+	@$(MAKE) --no-print-directory -s -f $(RF_ROOT)/pipelines/report.mk SESSION=$(SESSION)
+	@echo "files: $(SESSION)/report/index.html (the plots, timings and renders in three maps: open it in a browser),"
+	@echo "       $(SESSION)/adaptive/iter/*/{set,tri,capture,errors}.json (the choices of each iteration and why),"
 	@echo "       $(SESSION)/{adaptive,fixed}/{images,renders,eval,light}/, $(SESSION)/*/ref/ (the dense reference)"
 
 .PHONY: summary
