@@ -4,6 +4,7 @@
 #   make bench    benchmarks (time, memory and error side by side); never part of make test
 #   make demo     an adaptive session on the virtual rig against a fixed pattern of the same count
 #   make report   an HTML page of a session's plots and renders (SESSION=dir; default the demo's)
+#   make view     the live relighting viewer for a session, in the browser (SESSION=dir, PORT=8000)
 #   make clean
 SHELL := bash
 .SHELLFLAGS := -euo pipefail -c
@@ -100,8 +101,13 @@ report: deps
 	$(MAKE) --no-print-directory all
 	$(MAKE) --no-print-directory -f pipelines/report.mk SESSION=$(SESSION)
 
+# make view [SESSION=dir] [PORT=8000]: the live relighting viewer in the browser, served on 127.0.0.1
+view: deps
+	$(MAKE) --no-print-directory all
+	$(MAKE) --no-print-directory -f pipelines/view.mk SESSION=$(SESSION) $(if $(PORT),PORT=$(PORT))
+
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive demo report clean
+.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

@@ -18,7 +18,6 @@
 #endif
 
 namespace rf {
-namespace {
 
 std::string exe_dir() {
   char buf[4096];
@@ -27,6 +26,8 @@ std::string exe_dir() {
   std::string p(buf, static_cast<size_t>(n));
   return p.substr(0, p.find_last_of('/'));
 }
+
+namespace {
 
 // JSON path of a valijson context, e.g. ["<root>", "[directions]", "[3]", "[theta_rad]"] -> directions[3].theta_rad
 std::string json_path(const std::vector<std::string>& context) {

@@ -11,6 +11,8 @@ using json = nlohmann::json;
 
 // Folder holding the *.schema.json files: $RF_SCHEMA_DIR, else <binary>/../schemas, else <binary>/../share/rf/schemas.
 std::string schema_dir();
+// The folder of the running executable (bin/ in a build): data beside it are found from here.
+std::string exe_dir();
 
 // "rf/<kind>/1"
 std::string schema_id(const std::string& kind);
