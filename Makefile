@@ -73,10 +73,11 @@ bench: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory bench-run
 
-bench-run: all build/bench-geometry build/bench-exr-read
+bench-run: all build/bench-geometry build/bench-exr-read build/png-diff
 	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
 	tests/bench/bench-field.sh
 	tests/bench/bench-adaptive.sh
+	tests/bench/bench-viewer.sh
 
 # the parts alone
 bench-geometry: deps
@@ -85,6 +86,9 @@ bench-field: deps
 	$(MAKE) --no-print-directory all build/bench-exr-read && tests/bench/bench-field.sh
 bench-adaptive: deps
 	$(MAKE) --no-print-directory all && tests/bench/bench-adaptive.sh
+bench-viewer: deps
+	scripts/install-deps bench
+	$(MAKE) --no-print-directory all build/png-diff && tests/bench/bench-viewer.sh
 
 # make bench-quick: the same without the 10,000-direction pattern (about 5 minutes on its own)
 bench-quick: deps
@@ -109,5 +113,5 @@ view: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive demo report view clean
+.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-viewer demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

@@ -73,8 +73,9 @@ summary: all
 # final narrow field; relit in the same light. WIDE_RULE=density picks by local density instead (section 10.1).
 WIDE_RULE ?= paper
 WIDE_THRESHOLD_DEG ?= 9
-# density rule: kernels narrow to wide, each with the largest local spacing it may sample (its d50%, degrees)
-KERNELS ?= $(KERNEL):4.286,wide
+# density rule: kernels narrow to wide, each with the largest local spacing it may sample: its own d50% (Fig. 14),
+# measured by kernel-spectrum when the rule runs (8.18 degrees for the built-in narrow kernel; the paper's was 4.286)
+KERNELS ?= $(KERNEL):$(shell $(BIN)/kernel-spectrum --kernel $(KERNEL) | jq .d50_deg),wide
 WIDE_SET := $(SESSION)/two-level/wide.json
 WIDE_CAPTURE := $(SESSION)/two-level/wide-capture.json
 TWO_LEVEL := $(SESSION)/two-level/set.json

@@ -4,7 +4,8 @@
 // around its azimuth (Eq. 12-13); an environment map sums L * solid angle * lambda over its texels above the
 // horizon (Eq. 4). The GPU then forms I = sum_i k_i I_i per pixel and tone-maps it like to-png.
 // URL parameters (all optional): field, mode=point|map, theta, phi (degrees), map, rotate (degrees),
-// exposure (stops), scale (display pixels per image pixel), drag=U,V (a test: press the sky there).
+// exposure (stops), scale (display pixels per image pixel), drag=U,V (a test: press the sky there),
+// bench=N (render N frames, for timing from outside: headless Chromium's virtual time stops performance.now).
 'use strict';
 
 const q = new URLSearchParams(location.search);
@@ -171,6 +172,7 @@ function render() {
   gl.uniform2i(gl.getUniformLocation(prog, 'size'), view.width, view.height);
   gl.uniform1f(gl.getUniformLocation(prog, 'scale'), Math.pow(2, state.exposure));
   gl.drawArrays(gl.TRIANGLES, 0, 3);
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));  // wait for the GPU (bench timing)
   drawSky();
   const sum = [0, 1, 2].map((c) => k.filter((_, i) => i % 3 === c).reduce((s, x) => s + x, 0));
   const byId = {};
@@ -259,6 +261,10 @@ async function main() {
   $('sky').addEventListener('pointerdown', skyDrag);
   $('sky').addEventListener('pointermove', skyDrag);
   sync();
+  for (let i = 1; i < +(q.get('bench') ?? 1); ++i) {  // bench=N: N frames, the light turned 1 degree each (timing)
+    if (state.mode === 'map') state.rotate = (state.rotate + 1) % 360; else state.phi = (state.phi + 1) % 360;
+    render();
+  }
   if (q.get('drag')) {  // drag=U,V: a pointerdown at (U, V) of the sky disc in radii from its centre (for tests)
     const [u, v] = q.get('drag').split(',').map(Number), c = $('sky'), b = c.getBoundingClientRect(), R = c.width / 2 - 4;
     c.dispatchEvent(new PointerEvent('pointerdown', { clientX: b.left + c.width / 2 + u * R, clientY: b.top + c.height / 2 - v * R, buttons: 1 }));
