@@ -52,6 +52,16 @@ $(OUT)/data/$(2)-curve.dat: $(foreach i,$(call iters_of,$(1)),$(1)/report/eval/$
 	@mkdir -p $$(@D)
 	$(RF_ROOT)/pipelines/report-data curve $(1) $$^ > $$@.tmp && mv $$@.tmp $$@
 
+# Fig. 7's two-level point: the combined field against the same reference, at the images captured (n + p)
+$(1)/report/eval/two-level.json: $(3)tri.json $(1)/two-level/set.json $(1)/ref/capture.json
+	@mkdir -p $$(@D)
+	$$(call step,$(1)) $(BIN)/sse-eval $(patsubst $(1)/%,%,$(3))tri.json --images two-level/images --reference ref/set.json \
+	  --reference-images ref/images --box $(shell jq -r '.parameters.BOX // 1' $(1)/session.json) --scheme $(shell jq -r '.parameters.SCHEME // "solid-angle"' $(1)/session.json) -q \
+	  --any-kernel -o report/eval/two-level.json
+$(OUT)/data/$(2)-two-level-curve.dat: $(1)/report/eval/two-level.json $(1)/two-level/set.json
+	@mkdir -p $$(@D)
+	$(RF_ROOT)/pipelines/report-data two-level $$^ > $$@.tmp && mv $$@.tmp $$@
+
 # Fig. 5: the directions by iteration of insertion (and kernel, in a two-level field)
 $(OUT)/data/$(2)-set.dat: $(3)set.json $(wildcard $(1)/two-level/set.json)
 	@mkdir -p $$(@D)
@@ -122,6 +132,7 @@ $(OUT)/data/spectrum-%.dat: $(OUT)/data/spectrum-%.json
 	$(RF_ROOT)/pipelines/report-data spectrum $< > $@.tmp && mv $@.tmp $@
 
 NAMES := $(foreach r,$(RUNS),$(call run_name,$(r)))
+CURVES := $(foreach r,$(RUNS),$(call run_name,$(r)) $(if $(wildcard $(r)/two-level/set.json),$(call run_name,$(r))-two-level))
 HAS_TWO_LEVEL := $(foreach r,$(RUNS),$(if $(wildcard $(r)/two-level/set.json),$(r)))
 RENDER_PNGS := $(foreach r,$(RUNS),$(foreach m,$(MAP_NAMES),$(OUT)/img/$(call run_name,$(r))-field-$(m).png \
   $(OUT)/img/$(call run_name,$(r))-ref-$(m).png $(if $(filter $(r),$(HAS_TWO_LEVEL)),$(OUT)/img/$(call run_name,$(r))-two-level-$(m).png)))
@@ -137,9 +148,9 @@ $(OUT)/plots/directions-%.png: $(OUT)/data/%-set.dat $(RF_ROOT)/pipelines/plots/
 $(OUT)/plots/errors-%.png: $(OUT)/data/%-errors.dat $(RF_ROOT)/pipelines/plots/errors.gp
 	@mkdir -p $(@D)
 	$(GNUPLOT) -e "in='$<'; out='$@.tmp'; name='$*'" $(RF_ROOT)/pipelines/plots/errors.gp && mv $@.tmp $@
-$(OUT)/plots/curve.png: $(foreach n,$(NAMES),$(OUT)/data/$(n)-curve.dat) $(RF_ROOT)/pipelines/plots/curve.gp
+$(OUT)/plots/curve.png: $(foreach n,$(CURVES),$(OUT)/data/$(n)-curve.dat) $(RF_ROOT)/pipelines/plots/curve.gp
 	@mkdir -p $(@D)
-	$(GNUPLOT) -e "names='$(NAMES)'; dir='$(OUT)/data'; out='$@.tmp'" $(RF_ROOT)/pipelines/plots/curve.gp && mv $@.tmp $@
+	$(GNUPLOT) -e "names='$(CURVES)'; dir='$(OUT)/data'; out='$@.tmp'" $(RF_ROOT)/pipelines/plots/curve.gp && mv $@.tmp $@
 $(OUT)/plots/spectra.png: $(SPECTRA) $(RF_ROOT)/pipelines/plots/spectra.gp
 	@mkdir -p $(@D)
 	$(GNUPLOT) -e "kernels='$(PLOT_KERNELS)'; dir='$(OUT)/data'; out='$@.tmp'" $(RF_ROOT)/pipelines/plots/spectra.gp && mv $@.tmp $@

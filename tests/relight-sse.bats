@@ -70,6 +70,9 @@ setup() {
   run --separate-stderr sse-eval tri.json --images images --reference ref.json --reference-images refimg -o e.json
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"kernel: is wide, the other images were taken with narrow"* ]]
+  # on purpose (a two-level field against a narrow reference): --any-kernel, and the error is positive
+  sse-eval tri.json --images images --reference ref.json --reference-images refimg --any-kernel -o e.json
+  jq -e '.total_sse > 0 and .references == 10' e.json
   weights tri.json --map "$MAP" -o w.json 2>/dev/null
   rm images/3.exr
   run --separate-stderr relight w.json --images images -o r.exr

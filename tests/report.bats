@@ -33,6 +33,10 @@ setup() { cd "$BATS_FILE_TMPDIR"; }
   [ "$(cut -d' ' -f1 s/report/data/adaptive-curve.dat | tr '\n' ' ')" = "32 36 40 " ]
   close "$(tail -1 s/report/data/adaptive-curve.dat | cut -d' ' -f2)" "$(jq .total_sse s/adaptive/eval/ref.json)" 1e-12
   close "$(cut -d' ' -f2 s/report/data/fixed-curve.dat)" "$(jq .total_sse s/fixed/eval/ref.json)" 1e-12
+  # the two-level field: one point at n + p images, its error sse-eval's
+  p=$(jq .two_level.wide s/adaptive/two-level/set.json)
+  [ "$(cut -d' ' -f1 s/report/data/adaptive-two-level-curve.dat)" -eq $((40 + p)) ]
+  close "$(cut -d' ' -f2 s/report/data/adaptive-two-level-curve.dat)" "$(jq .total_sse s/adaptive/report/eval/two-level.json)" 1e-12
   # more images, less error: the adaptive field improves on its start set
   awk 'NR == 1 {a = $2} END {exit !($2 < a)}' s/report/data/adaptive-curve.dat
 }

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   std::string tri_path, images = "images", ref_set, ref_images, render, against, out = "-", scheme_s = "solid-angle";
   std::vector<int> roi_v;
   int box = 1;
-  bool quiet = false;
+  bool quiet = false, any_kernel = false;
   tool.app.add_option("TRI", tri_path, "triangulation of the field (rf/tri/1)");
   tool.app.add_option("--images", images, "folder of the field's images, <id>.exr")->capture_default_str();
   tool.app.add_option("--reference", ref_set, "reference directions (rf/set/1)");
@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   tool.app.add_option("--scheme", scheme_s, "interpolation: solid-angle or planar")
       ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
   tool.app.add_option("-o,--output", out, "evaluation (rf/eval/1), - for stdout")->capture_default_str();
+  tool.app.add_flag("--any-kernel", any_kernel, "references may be taken with another kernel than the field (a "
+                                             "two-level field against a narrow reference)");
   tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
     rf::Roi roi;
@@ -72,6 +74,8 @@ int main(int argc, char** argv) {
     like.rgb.clear();
     std::vector<rf::Image> field(t.ids.size());
     for (size_t i = 0; i < t.ids.size(); ++i) field[i] = prep(rf::image_path(images, t.ids[i]), &like);
+    rf::Image ref_like = like;
+    if (any_kernel) ref_like.attrs.erase("kernel");
     const rf::Image& first = field[0];
     const size_t nref = refs.ids.size();
     std::vector<double> errs(nref), ref_ss(nref);
@@ -83,7 +87,7 @@ int main(int argc, char** argv) {
       for (size_t r = start; r < std::min(nref, start + threads); ++r)
         jobs.push_back(std::async(std::launch::async, [&, r] {
           const std::string path = rf::image_path(ref_images, refs.ids[r]);
-          const rf::Image ref = prep(path, &like);
+          const rf::Image ref = prep(path, &ref_like);
           const rf::Lambda l = rf::lambda_at(loc, refs.dirs[r], scheme);
           rf::Image pred = ref;
           for (size_t i = 0; i < pred.rgb.size(); ++i) {
