@@ -13,7 +13,7 @@ SHELL := bash
 .SECONDARY:
 
 VERSION := 0.1.0
-PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng
+PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2
 CXX ?= g++
 CXXFLAGS ?= -O2
 CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP
@@ -48,6 +48,9 @@ build/unit-tests: $(TEST_SRCS:%.cpp=build/%.o) $(LIB)
 build/make-test-exr: build/tests/tools/make_test_exr.o $(LIB)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
+build/exr-rel: build/tests/tools/exr_rel.o $(LIB)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
 build/png-diff: build/tests/tools/png_diff.o $(LIB)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
@@ -64,7 +67,7 @@ deps:
 test: deps
 	$(MAKE) --no-print-directory test-run
 
-test-run: all build/unit-tests build/make-test-exr build/png-diff
+test-run: all build/unit-tests build/make-test-exr build/png-diff build/exr-rel
 	build/unit-tests --gtest_brief=1
 	bats --formatter tap tests tools | tee build/bats.tap | grep -v '^ok ' || true
 	@tests/bats-summary build/bats.tap

@@ -27,15 +27,14 @@ float srgb_to_linear(float v) {
   return v <= 0.04045f ? v / 12.92f : static_cast<float>(std::pow((v + 0.055) / 1.055, 2.4));
 }
 
-Image read_jpeg_linear(const std::string& path) {
+Image8 read_jpeg8(const std::string& path) {
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw Error(path, "", "no such file");
   jpeg_decompress_struct cinfo;
   ErrorMgr err;
   cinfo.err = jpeg_std_error(&err.pub);
   err.pub.error_exit = on_error;
-  Image img;
-  std::vector<unsigned char> row;
+  Image8 img;
   if (setjmp(err.jump)) {
     jpeg_destroy_decompress(&cinfo);
     throw Error(path, "", std::string("cannot read JPEG: ") + err.message);
@@ -48,17 +47,23 @@ Image read_jpeg_linear(const std::string& path) {
   img.width = static_cast<int>(cinfo.output_width);
   img.height = static_cast<int>(cinfo.output_height);
   img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
-  row.resize(static_cast<size_t>(img.width) * 3);
-  float lut[256];
-  for (int i = 0; i < 256; ++i) lut[i] = srgb_to_linear(i / 255.0f);
   while (cinfo.output_scanline < cinfo.output_height) {
-    unsigned char* p = row.data();
-    const int y = static_cast<int>(cinfo.output_scanline);
+    unsigned char* p = img.rgb.data() + static_cast<size_t>(cinfo.output_scanline) * img.width * 3;
     jpeg_read_scanlines(&cinfo, &p, 1);
-    for (int i = 0; i < img.width * 3; ++i) img.rgb[static_cast<size_t>(y) * img.width * 3 + i] = lut[row[i]];
   }
   jpeg_finish_decompress(&cinfo);
   jpeg_destroy_decompress(&cinfo);
+  return img;
+}
+
+Image read_jpeg_linear(const std::string& path) {
+  const Image8 codes = read_jpeg8(path);
+  Image img;
+  img.width = codes.width, img.height = codes.height;
+  img.rgb.resize(codes.rgb.size());
+  float lut[256];
+  for (int i = 0; i < 256; ++i) lut[i] = srgb_to_linear(i / 255.0f);
+  for (size_t i = 0; i < codes.rgb.size(); ++i) img.rgb[i] = lut[codes.rgb[i]];
   return img;
 }
 

@@ -14,8 +14,8 @@ float linear_to_srgb(float v) {
   return v <= 0.0031308f ? 12.92f * v : static_cast<float>(1.055 * std::pow(v, 1 / 2.4) - 0.055);
 }
 
-Png8 tonemap_srgb8(const Image& img, double exposure_stops) {
-  Png8 out;
+Image8 tonemap_srgb8(const Image& img, double exposure_stops) {
+  Image8 out;
   out.width = img.width, out.height = img.height;
   out.rgb.resize(img.rgb.size());
   const float scale = static_cast<float>(std::exp2(exposure_stops));
@@ -38,7 +38,7 @@ double auto_exposure(const Image& img, double percentile) {
   return peak[k] > 0 ? -std::log2(peak[k]) : 0;
 }
 
-void write_png(const std::string& path, const Png8& img) {
+void write_png(const std::string& path, const Image8& img) {
   if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3)
     throw Error(path, "", "image has no pixels or a wrong buffer size");
   write_atomic(path, [&](const std::string& tmp) {
@@ -51,13 +51,13 @@ void write_png(const std::string& path, const Png8& img) {
   });
 }
 
-Png8 read_png(const std::string& path) {
+Image8 read_png(const std::string& path) {
   png_image p{};
   p.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&p, path.c_str()))
     throw Error(path, "", std::string("not a readable PNG: ") + p.message);
   p.format = PNG_FORMAT_RGB;
-  Png8 out;
+  Image8 out;
   out.width = static_cast<int>(p.width), out.height = static_cast<int>(p.height);
   out.rgb.resize(PNG_IMAGE_SIZE(p));
   if (!png_image_finish_read(&p, nullptr, out.rgb.data(), 0, nullptr)) {

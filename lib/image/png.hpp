@@ -9,18 +9,19 @@
 
 namespace rf {
 
-struct Png8 {
+// 8-bit RGB codes (PNG or JPEG frames, tone-mapped output).
+struct Image8 {
   int width = 0, height = 0;
   std::vector<uint8_t> rgb;  // width*height*3, top row first
 };
 
 float linear_to_srgb(float v);  // v in [0, 1]
 // code = round(255 * srgb(clamp(linear * 2^exposure_stops, 0, 1)))
-Png8 tonemap_srgb8(const Image& img, double exposure_stops);
+Image8 tonemap_srgb8(const Image& img, double exposure_stops);
 // Stops that put the given percentile of the pixels' largest channel at 1 (for --auto exposure).
 double auto_exposure(const Image& img, double percentile);
 
-void write_png(const std::string& path, const Png8& img);  // atomic, like every output
-Png8 read_png(const std::string& path);                    // any PNG, as 8-bit RGB
+void write_png(const std::string& path, const Image8& img);  // atomic, like every output
+Image8 read_png(const std::string& path);                    // any PNG, as 8-bit RGB
 
 }  // namespace rf

@@ -31,7 +31,7 @@ TEST(Png, TonemapClampsExposesAndRoundTripsThroughAFile) {
   img.width = 4, img.height = 2;
   img.rgb = {0, 0.09f, 0.5f, 2, -1, NAN, 0.18f, 0.18f, 0.18f, 1, 1, 1,
              0.25f, 0.25f, 0.25f, 4, 4, 4, 1e-4f, 1e-4f, 1e-4f, 0.5f, 0.5f, 0.5f};
-  const Png8 p = tonemap_srgb8(img, 1.0);  // x2
+  const Image8 p = tonemap_srgb8(img, 1.0);  // x2
   EXPECT_EQ(p.rgb[0], 0);
   EXPECT_EQ(p.rgb[1], std::lround(255 * linear_to_srgb(0.18f)));  // 0.09 x 2
   EXPECT_EQ(p.rgb[2], 255);                                      // 1.0
@@ -39,7 +39,7 @@ TEST(Png, TonemapClampsExposesAndRoundTripsThroughAFile) {
   EXPECT_EQ(p.rgb[4], 0);                                        // negative
   EXPECT_EQ(p.rgb[5], 0);                                        // NaN is black, not undefined
   write_png(tmp_png("a.png"), p);
-  const Png8 q = read_png(tmp_png("a.png"));
+  const Image8 q = read_png(tmp_png("a.png"));
   EXPECT_EQ(q.width, 4);
   EXPECT_EQ(q.height, 2);
   EXPECT_EQ(q.rgb, p.rgb);

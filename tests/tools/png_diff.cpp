@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const rf::Png8 a = rf::read_png(argv[1]), b = rf::read_png(argv[2]);
+    const rf::Image8 a = rf::read_png(argv[1]), b = rf::read_png(argv[2]);
     const int t = argc >= 4 ? std::atoi(argv[3]) : 0;
     const int ox = argc == 6 ? std::atoi(argv[4]) : 0, oy = argc == 6 ? std::atoi(argv[5]) : 0;
     if (ox + b.width > a.width || oy + b.height > a.height) {

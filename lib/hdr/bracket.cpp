@@ -1,0 +1,52 @@
+#include "hdr/bracket.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "image/jpeg.hpp"
+
+namespace rf {
+
+Bracket read_bracket(const std::string& path) {
+  Bracket b;
+  b.doc = read_manifest(path, "bracket");
+  for (const auto& f : b.doc["frames"])
+    b.frames.push_back({f["file"], f["exposure_s"], f.value("label", std::string())});
+  return b;
+}
+
+Image8 read_frame(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == "png") return read_png(path);
+  if (ext == "jpg" || ext == "jpeg") return read_jpeg8(path);
+  throw Error(path, "", "is not an 8-bit frame (.png, .jpg): other formats are not read yet");
+}
+
+json response_to_json(const Calibration& cal, int brackets) {
+  json inv = json::array();
+  for (const auto& ch : cal.response.inv) inv.push_back(std::vector<double>(ch.begin(), ch.end()));
+  return {{"schema", "rf/response/1"}, {"inverse", inv}, {"normalised_at", 128}, {"iterations", cal.iterations},
+          {"converged", cal.converged}, {"change", cal.change}, {"codes_seen", cal.codes_seen}, {"brackets", brackets}};
+}
+
+Response read_response(const std::string& path) {
+  const json doc = read_manifest(path, "response");
+  Response r;
+  for (int c = 0; c < 3; ++c)
+    for (int z = 0; z < kCodes; ++z) r.inv[c][z] = doc["inverse"][c][z];
+  return r;
+}
+
+bool equal_ratios(std::vector<double> t) {
+  std::sort(t.begin(), t.end());
+  if (t.size() < 3) return false;
+  const double r0 = t[1] / t[0];
+  for (size_t i = 2; i < t.size(); ++i)
+    if (std::abs(t[i] / t[i - 1] / r0 - 1) > 0.01) return false;
+  return true;
+}
+
+}  // namespace rf

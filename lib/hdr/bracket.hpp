@@ -1,0 +1,34 @@
+// Brackets (rf/bracket/1: what hdr-shoot took) and camera responses (rf/response/1: what hdr-merge --calibrate
+// recovered), and reading a frame's exact 8-bit codes (PNG or JPEG).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/manifest.hpp"
+#include "hdr/robertson.hpp"
+
+namespace rf {
+
+struct BracketFrame {
+  std::string file;  // relative to the folder the tools run in (the session)
+  double exposure_s;
+  std::string label;  // the camera's own name for the exposure ("1/50"), when it has one
+};
+
+struct Bracket {
+  std::vector<BracketFrame> frames;
+  json doc;  // the whole manifest (direction, kernel, camera: carried into the merged image)
+};
+
+Bracket read_bracket(const std::string& path);
+// The frame's 8-bit codes: .png or .jpg/.jpeg by the file's name.
+Image8 read_frame(const std::string& path);
+
+json response_to_json(const Calibration& cal, int brackets);
+Response read_response(const std::string& path);
+
+// True when every ratio between consecutive sorted exposures is the same (within 1%): then the response is only
+// weakly determined (any warp periodic in log exposure with that ratio's period fits equally well).
+bool equal_ratios(std::vector<double> exposures_s);
+
+}  // namespace rf

@@ -1,0 +1,240 @@
+#include "hdr/robertson.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "core/error.hpp"
+
+namespace rf {
+
+double robertson_weight(int z) {
+  static const std::array<double, kCodes> table = [] {
+    std::array<double, kCodes> w{};
+    const double q = (kCodes - 1) / 4.0, e4 = std::exp(4.0);
+    const double scale = e4 / (e4 - 1), shift = 1 / (1 - e4);
+    for (int i = 0; i < kCodes; ++i) {
+      const double v = i / q - 2;
+      w[i] = std::max(0.0, scale * std::exp(-v * v) + shift);
+    }
+    w[0] = w[kCodes - 1] = 0;
+    return w;
+  }();
+  return table[z];
+}
+
+Response linear_response() {
+  Response r;
+  for (auto& ch : r.inv)
+    for (int z = 0; z < kCodes; ++z) ch[z] = z / 128.0;
+  return r;
+}
+
+Image merge_robertson(const std::vector<Frame>& frames, const Response& r, MergeStats* stats) {
+  if (frames.empty()) throw Error("", "frames", "a bracket needs at least one frame");
+  const int w = frames[0].codes->width, h = frames[0].codes->height;
+  for (const auto& f : frames) {
+    if (f.codes->width != w || f.codes->height != h) throw Error("", "frames", "the frames differ in size");
+    if (!(f.exposure_s > 0)) throw Error("", "frames", "an exposure time must be positive");
+  }
+  size_t shortest = 0, longest = 0;
+  for (size_t i = 1; i < frames.size(); ++i) {
+    if (frames[i].exposure_s < frames[shortest].exposure_s) shortest = i;
+    if (frames[i].exposure_s > frames[longest].exposure_s) longest = i;
+  }
+  Image out;
+  out.width = w, out.height = h;
+  out.rgb.assign(static_cast<size_t>(w) * h * 3, 0.f);
+  long sat = 0, under = 0;
+  const long n = static_cast<long>(w) * h;
+#pragma omp parallel for schedule(static) reduction(+ : sat, under)
+  for (long p = 0; p < n; ++p) {
+    bool s = false, u = false;
+    for (int c = 0; c < 3; ++c) {
+      double num = 0, den = 0;
+      bool any_saturated = false;
+      for (const auto& f : frames) {
+        const int z = f.codes->rgb[3 * p + c];
+        const double wz = robertson_weight(z);
+        num += wz * f.exposure_s * r.inv[c][z];
+        den += wz * f.exposure_s * f.exposure_s;
+        any_saturated = any_saturated || z == kCodes - 1;
+      }
+      double x;
+      if (den > 0) {
+        x = num / den;
+      } else if (any_saturated) {
+        const Frame& f = frames[shortest];
+        x = r.inv[c][f.codes->rgb[3 * p + c]] / f.exposure_s;
+        s = true;
+      } else {
+        const Frame& f = frames[longest];
+        x = r.inv[c][f.codes->rgb[3 * p + c]] / f.exposure_s;
+        u = true;
+      }
+      out.rgb[3 * p + c] = static_cast<float>(x);
+    }
+    sat += s, under += u;
+  }
+  if (stats) stats->pixels = n, stats->saturated = sat, stats->underexposed = under;
+  return out;
+}
+
+namespace {
+
+// Pool-adjacent-violators: the non-decreasing sequence nearest to v in weighted least squares.
+void make_monotone(std::array<double, kCodes>& v, const std::array<double, kCodes>& weight) {
+  std::vector<double> val, wt;
+  std::vector<int> len;
+  for (int i = 0; i < kCodes; ++i) {
+    val.push_back(v[i]), wt.push_back(std::max(weight[i], 1e-9)), len.push_back(1);
+    while (val.size() > 1 && val[val.size() - 2] > val.back()) {
+      const double w2 = wt.back(), v2 = val.back();
+      const int l2 = len.back();
+      val.pop_back(), wt.pop_back(), len.pop_back();
+      val.back() = (val.back() * wt.back() + v2 * w2) / (wt.back() + w2);
+      wt.back() += w2, len.back() += l2;
+    }
+  }
+  int i = 0;
+  for (size_t b = 0; b < val.size(); ++b)
+    for (int k = 0; k < len[b]; ++k) v[i++] = val[b];
+}
+
+// The measured values of codes 1..254 made into a response: codes that never occur linear between those that do
+// (through 0 below, the last slope above), non-decreasing (pool-adjacent-violators weighted by pixel counts),
+// normalised at mid-grey. Codes 0 and 255 are not measurements (a code-0 pixel's exposure is anything below
+// f^-1(0.5)); left in the update they pool with their neighbours and grow without bound: f^-1(0) = 0 and
+// f^-1(255) continues the last slope (only the merge's fallback for pixels saturated everywhere reads it).
+void finish_curve(std::array<double, kCodes>& inv, const std::array<double, kCodes>& count) {
+  std::vector<int> seen;
+  for (int z = 1; z < kCodes - 1; ++z)
+    if (count[z] > 0) seen.push_back(z);
+  if (seen.size() < 2) throw Error("", "frames", "too few distinct codes to recover a response");
+  for (int z = 1; z < kCodes - 1; ++z) {
+    if (count[z] > 0) continue;
+    auto hi = std::lower_bound(seen.begin(), seen.end(), z);
+    if (hi == seen.begin()) {
+      inv[z] = inv[*hi] * z / *hi;
+    } else if (hi == seen.end()) {
+      const int a = seen[seen.size() - 2], b = seen.back();
+      inv[z] = inv[b] + (inv[b] - inv[a]) / (b - a) * (z - b);
+    } else {
+      const int a = *(hi - 1), b = *hi;
+      inv[z] = inv[a] + (inv[b] - inv[a]) * (z - a) / (b - a);
+    }
+  }
+  std::array<double, kCodes> w = count;
+  inv[0] = 0, w[0] = 0;
+  inv[kCodes - 1] = inv[kCodes - 2], w[kCodes - 1] = 0;
+  make_monotone(inv, w);
+  inv[0] = 0;
+  inv[kCodes - 1] = inv[kCodes - 2] + std::max(0.0, inv[kCodes - 2] - inv[kCodes - 3]);
+  const double mid = inv[128];
+  if (!(mid > 0)) throw Error("", "frames", "the response at mid-grey came out zero: are the frames all black?");
+  for (double& v : inv) v /= mid;
+}
+
+}  // namespace
+
+Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets, int max_iterations, double tol) {
+  Calibration cal;
+  cal.response = linear_response();
+  // Only pixels with a usable code somewhere (a positive denominator) carry a measurement. Pixels saturated or
+  // black in every frame have no x in Robertson's estimator; the merge's fallback would feed codes 0 and 255 back
+  // into the update as a loop of their own (its eigenvalue exceeds the response's), so they take no part here.
+  std::array<std::array<double, kCodes>, 3> count{};
+  auto usable = [](const std::vector<Frame>& b, long p, int c) {
+    for (const auto& f : b)
+      if (robertson_weight(f.codes->rgb[3 * p + c]) > 0) return true;
+    return false;
+  };
+  for (const auto& b : brackets) {
+    const long n = static_cast<long>(b[0].codes->width) * b[0].codes->height;
+    for (long p = 0; p < n; ++p)
+      for (int c = 0; c < 3; ++c)
+        if (usable(b, p, c))
+          for (const auto& f : b) count[c][f.codes->rgb[3 * p + c]] += 1;
+  }
+  for (int c = 0; c < 3; ++c) {
+    for (int z = 0; z < kCodes; ++z) cal.codes_seen[c] += count[c][z] > 0;
+    if (cal.codes_seen[c] < 3) throw Error("", "frames", "too few distinct codes to recover a response");
+  }
+  // 1. Robertson's fixed point in one step. His update is linear in f^-1: every x_j is a linear combination of
+  //    f^-1 values (x_j = sum_i w t_i f^-1(z_ij) / sum_i w t_i^2), so the update is g <- M g with M = N^-1 C
+  //    (N: pixels per code), and normalising at mid-grey makes the iteration the power method for M's dominant
+  //    eigenvector: it converges as slowly as the ratio of M's two largest eigenvalues. Take that eigenvector
+  //    directly (a 256 x 256 eigenproblem; codes 0 and 255 have zero columns: weight 0).
+  std::array<Eigen::MatrixXd, 3> update;  // M per channel: Robertson's update g <- M g
+  for (int c = 0; c < 3; ++c) {
+    Eigen::MatrixXd& C = update[c];
+    C = Eigen::MatrixXd::Zero(kCodes, kCodes);
+    for (const auto& b : brackets) {
+      const long n = static_cast<long>(b[0].codes->width) * b[0].codes->height;
+      const int nf = static_cast<int>(b.size());
+      std::vector<int> z(nf);
+      std::vector<double> coef(nf);
+      for (long p = 0; p < n; ++p) {
+        double D = 0;
+        for (int i = 0; i < nf; ++i) {
+          z[i] = b[i].codes->rgb[3 * p + c];
+          coef[i] = robertson_weight(z[i]) * b[i].exposure_s;
+          D += coef[i] * b[i].exposure_s;
+        }
+        if (!(D > 0)) continue;
+        for (int k = 0; k < nf; ++k) coef[k] /= D;
+        for (int i = 0; i < nf; ++i)
+          for (int k = 0; k < nf; ++k)
+            if (coef[k] != 0) C(z[i], z[k]) += b[i].exposure_s * coef[k];
+      }
+    }
+    for (int m = 0; m < kCodes; ++m)
+      if (count[c][m] > 0) C.row(m) /= count[c][m];
+    // The dominant eigenvector without a full eigensolver (0.1-0.3 s per channel at 256 x 256): its eigenvalue
+    // from the power method (the Rayleigh quotient settles long before the vector does), then inverse iteration
+    // just above it, which converges to its eigenvector in a few steps.
+    Eigen::VectorXd g = Eigen::VectorXd::LinSpaced(kCodes, 0, kCodes - 1) / 128.0;
+    double lambda = 0;
+    for (int it = 0; it < 300; ++it) {
+      const Eigen::VectorXd mg = C * g;
+      lambda = g.dot(mg) / g.dot(g);
+      g = mg / mg.norm();
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(C - (lambda * (1 + 1e-9) + 1e-12) * Eigen::MatrixXd::Identity(kCodes, kCodes));
+    for (int it = 0; it < 6; ++it) {
+      g = lu.solve(g);
+      g /= g.norm();
+    }
+    if (g.sum() < 0) g = -g;
+    if (!(std::abs(g(128)) > 0)) throw Error("", "frames", "no response: mid-grey never occurs in a usable pixel");
+    for (int m = 0; m < kCodes; ++m) cal.response.inv[c][m] = g(m) / g(128);
+  }
+  // 2. Robertson's own update, f^-1(m) = the mean of t_i x_j over the pixels with code m, is M g: iterate it (on
+  //    the 256 x 256 matrix, not the pixels) with the curve kept finite, monotone and normalised, until it moves
+  //    f^-1 by less than `tol` on every code that occurs: the convergence test.
+  for (int c = 0; c < 3; ++c) finish_curve(cal.response.inv[c], count[c]);
+  for (cal.iterations = 1; cal.iterations <= max_iterations; ++cal.iterations) {
+    double change = 0;
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Map<const Eigen::VectorXd> g(cal.response.inv[c].data(), kCodes);
+      const Eigen::VectorXd mg = update[c] * g;
+      std::array<double, kCodes> next = cal.response.inv[c];
+      for (int z = 0; z < kCodes; ++z)
+        if (count[c][z] > 0) next[z] = mg(z);
+      finish_curve(next, count[c]);
+      for (int z = 1; z < kCodes - 1; ++z)
+        if (count[c][z] > 0) change = std::max(change, std::abs(next[z] - cal.response.inv[c][z]));
+      cal.response.inv[c] = next;
+    }
+    cal.change = change;
+    if (change < tol) {
+      cal.converged = true;
+      break;
+    }
+  }
+  cal.iterations = std::min(cal.iterations, max_iterations);
+  return cal;
+}
+
+}  // namespace rf

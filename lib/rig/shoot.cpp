@@ -1,0 +1,92 @@
+#include "rig/shoot.hpp"
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "rig/kernel.hpp"
+#include "rig/replay.hpp"
+#include "rig/scene.hpp"
+
+namespace rf {
+
+std::string exposure_label(double t) {
+  char b[32];
+  const double inv = 1 / t;
+  if (t < 1 && std::abs(inv - std::round(inv)) < 1e-6 * inv) std::snprintf(b, sizeof b, "1/%.0f", std::round(inv));
+  else std::snprintf(b, sizeof b, "%g", t);
+  return b;
+}
+
+bool flicker_safe(double t) {
+  const double k = t / 0.02;
+  return std::abs(k - std::round(k)) < 1e-6 && std::round(k) >= 1;
+}
+
+namespace {
+
+std::string frame_path(const ShotRequest& r, size_t k) { return r.out_dir + "/frame-" + std::to_string(k) + ".png"; }
+
+Shot expose_all(const Image& radiance, const ShotRequest& req) {
+  Shot s;
+  s.lit_dir = req.dir;
+  for (size_t k = 0; k < req.exposures_s.size(); ++k) {
+    const std::string f = frame_path(req, k);
+    write_png(f, expose(radiance, req.exposures_s[k], req.camera, (static_cast<uint64_t>(req.id) << 16) + k));
+    s.frames.push_back({f, req.exposures_s[k], exposure_label(req.exposures_s[k])});
+  }
+  return s;
+}
+
+Shot shoot_exec(const std::string& cmd, const ShotRequest& req) {
+  Shot s;
+  s.lit_dir = req.dir;
+  for (size_t k = 0; k < req.exposures_s.size(); ++k) {
+    const std::string f = frame_path(req, k);
+    const std::string tmp = f + ".exec.png";
+    auto num = [](double v) { char b[40]; std::snprintf(b, sizeof b, "%.17g", v); return std::string(b); };
+    setenv("RF_THETA_RAD", num(theta_of(req.dir)).c_str(), 1);
+    setenv("RF_PHI_RAD", num(phi_of(req.dir)).c_str(), 1);
+    setenv("RF_KERNEL", req.kernel.c_str(), 1);
+    setenv("RF_EXPOSURE_S", num(req.exposures_s[k]).c_str(), 1);
+    setenv("RF_OUT", tmp.c_str(), 1);
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0 || !file_exists(tmp)) {
+      std::remove(tmp.c_str());
+      throw Error(cmd, "", "the exec camera " + std::string(rc != 0 ? "failed (exit " + std::to_string(WEXITSTATUS(rc)) + ")"
+                                                                   : "wrote no frame at $RF_OUT") +
+                               " for the frame of " + exposure_label(req.exposures_s[k]) + " s");
+    }
+    const Image8 frame = read_png(tmp);  // it must be a PNG; then it becomes the frame (atomically)
+    std::remove(tmp.c_str());
+    write_png(f, frame);
+    s.frames.push_back({f, req.exposures_s[k], exposure_label(req.exposures_s[k])});
+  }
+  return s;
+}
+
+}  // namespace
+
+Shot shoot(const std::string& camera, const ShotRequest& req) {
+  if (camera == "sim" || camera.rfind("sim:", 0) == 0) {
+    const std::string scene = camera == "sim" ? "bottle" : camera.substr(4);
+    RenderOptions opt;
+    opt.width = req.width, opt.height = req.height;
+    const Image radiance = render(make_scene(scene), Camera(), load_kernel(req.kernel), req.dir, opt);
+    return expose_all(radiance, req);
+  }
+  if (camera.rfind("replay:", 0) == 0) {
+    const DenseSource src = open_dense_source(camera.substr(7));
+    const int i = nearest(src, req.dir);
+    Shot s = expose_all(read_source_image(src, i), req);
+    s.lit_dir = src.dirs[i], s.source_id = src.ids[i];
+    return s;
+  }
+  if (camera.rfind("exec:", 0) == 0) return shoot_exec(camera.substr(5), req);
+  throw Error("", "--camera", "is \"" + camera + "\"; expected sim[:SCENE], replay:PATH, exec:CMD or gphoto2[:MODEL@PORT]");
+}
+
+}  // namespace rf

@@ -1,0 +1,45 @@
+// The camera back ends of hdr-shoot (paper section 5.1): one bracket of 8-bit frames for one light state.
+//   sim[:SCENE]   the virtual rig renders SCENE for the light, and its camera (camera.hpp) exposes it
+//   replay:PATH   the nearest recorded direction of a dense data set as the radiance, exposed the same way
+//   exec:CMD      an external renderer: CMD runs once per frame with RF_THETA_RAD, RF_PHI_RAD, RF_KERNEL,
+//                 RF_EXPOSURE_S and RF_OUT (the PNG to write) in its environment
+// (gphoto2: the real camera, in gphoto.hpp.)
+#pragma once
+#include <string>
+#include <vector>
+
+#include "rig/camera.hpp"
+#include "sphere/direction.hpp"
+
+namespace rf {
+
+struct ShotRequest {
+  Vec3 dir;
+  std::string kernel = "narrow";
+  std::vector<double> exposures_s;
+  std::string out_dir;  // frames: <out_dir>/frame-<k>.png
+  int id = 0;           // the direction's id: with the camera's seed, the noise of its frames
+  int width = 64, height = 64;
+  CameraModel camera;
+};
+
+struct ShotFrame {
+  std::string file;
+  double exposure_s;
+  std::string label;
+};
+
+struct Shot {
+  std::vector<ShotFrame> frames;
+  Vec3 lit_dir;  // the direction actually lit (replay: the nearest recorded one)
+  int source_id = -1;
+};
+
+// The camera's own name for an exposure: "1/50" when 1/t is a whole number, else seconds ("0.3", "2").
+std::string exposure_label(double t_s);
+// Exposures that are not whole multiples of 20 ms let 50 Hz flicker (100 Hz in the light) into the bracket.
+bool flicker_safe(double t_s);
+
+Shot shoot(const std::string& camera, const ShotRequest& req);
+
+}  // namespace rf
