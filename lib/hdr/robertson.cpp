@@ -202,13 +202,18 @@ Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets,
       g = mg / mg.norm();
     }
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(C - (lambda * (1 + 1e-9) + 1e-12) * Eigen::MatrixXd::Identity(kCodes, kCodes));
+    Eigen::VectorXd e = g;
     for (int it = 0; it < 6; ++it) {
-      g = lu.solve(g);
-      g /= g.norm();
+      e = lu.solve(e);
+      e /= e.norm();
     }
-    if (g.sum() < 0) g = -g;
-    if (!(std::abs(g(128)) > 0)) throw Error("", "frames", "no response: mid-grey never occurs in a usable pixel");
-    for (int m = 0; m < kCodes; ++m) cal.response.inv[c][m] = g(m) / g(128);
+    if (e.sum() < 0) e = -e;
+    // A response is positive (the Perron vector of this non-negative M). When the largest eigenvalue is not
+    // simple (exposures in equal steps: warps periodic in log exposure fit as well), inverse iteration may land on
+    // a mixture that is not; keep the power method's vector then, which is Robertson's own iteration from a
+    // linear start.
+    if (e(128) > 0 && e.minCoeff() > -1e-9 * e.maxCoeff()) g = e;
+    for (int m = 0; m < kCodes; ++m) cal.response.inv[c][m] = g(m);  // normalised by finish_curve below
   }
   // 2. Robertson's own update, f^-1(m) = the mean of t_i x_j over the pixels with code m, is M g: iterate it (on
   //    the 256 x 256 matrix, not the pixels) with the curve kept finite, monotone and normalised, until it moves

@@ -1,0 +1,134 @@
+#!/usr/bin/env bats
+# hdr-shoot and hdr-merge from the outside: the virtual camera's brackets, the replay, exec and gphoto2 cameras,
+# the response recovered and the radiance merged against the known one, and every bad input.
+bats_require_minimum_version 1.5.0
+load helpers
+
+@test "hdr-shoot, hdr-merge: no arguments print usage and exit 2; --help exits 0" {
+  for t in hdr-shoot hdr-merge; do
+    run --separate-stderr $t
+    [ "$status" -eq 2 ]
+    run $t --help
+    [ "$status" -eq 0 ]
+  done
+}
+
+@test "hdr-shoot sim: one frame per exposure, their labels, deterministic noise, a flicker warning" {
+  run --separate-stderr hdr-shoot --theta-deg 40 --phi-deg 30 --out-dir a
+  [ "$status" -eq 0 ]
+  [ -z "$stderr" ]
+  jq -e '.schema == "rf/bracket/1" and .camera == "sim" and ([.frames[].label] == ["1/50", "0.08", "1/5", "1"])
+         and ([.frames[].exposure_s] == [0.02, 0.08, 0.2, 1]) and ([.frames[].file] | all(test("^a/frame-[0-3].png$")))' a/bracket.json
+  hdr-shoot --theta-deg 40 --phi-deg 30 --out-dir b
+  for k in 0 1 2 3; do cmp a/frame-$k.png b/frame-$k.png; done   # same seed, same bytes
+  hdr-shoot --theta-deg 40 --phi-deg 30 --out-dir c --seed 2
+  ! cmp -s a/frame-3.png c/frame-3.png
+  run --separate-stderr hdr-shoot --theta-deg 40 --out-dir d --exposures-ms 25,100
+  [ "$status" -eq 0 ]
+  [[ "$stderr" == "hdr-shoot: --exposures-ms: 25 ms is not a multiple of 20 ms: 50 Hz mains flicker may show" ]]
+  # a longer exposure is brighter, and the longest saturates where the shortest does not
+  make-test-exr z.exr 1 1 const 0 0 0
+  [ "$(png-diff a/frame-0.png a/frame-0.png | jq .max)" -eq 0 ]
+  jq -e '.max > 50' <<<"$(png-diff a/frame-3.png a/frame-0.png)"
+}
+
+@test "hdr-shoot: the direction from a set, replay answers with the nearest recorded one, exec runs a renderer" {
+  fixed-pattern -n 20 -o set.json
+  hdr-shoot --set set.json --id 7 --out-dir s
+  close "$(jq .theta_rad s/bracket.json)" "$(jq '.directions[] | select(.id == 7) | .theta_rad' set.json)" 1e-12
+  mkdir -p dense/images
+  fixed-pattern -n 200 --seed 5 -o dense/set.json
+  rig-render --set dense/set.json --out-dir dense/images --width 32 --height 32 -q
+  hdr-shoot --camera replay:dense --theta-deg 33 --phi-deg 71 --out-dir r
+  src=$(jq .source_id r/bracket.json)
+  # the recorded direction nearest to the request
+  want=$(jq --argjson t 0.5759586531581288 --argjson p 1.2391837689159739 '[.directions[] | {id, d: ((.theta_rad | sin) * ($t | sin) * ((.phi_rad - $p) | cos) + (.theta_rad | cos) * ($t | cos))}] | max_by(.d) | .id' dense/set.json)
+  [ "$src" -eq "$want" ]
+  close "$(jq .theta_rad r/bracket.json)" "$(jq --argjson i "$src" '.directions[] | select(.id == $i) | .theta_rad' dense/set.json)" 1e-12
+  # exec: the command sees the light and the exposure, and writes the frame
+  cp r/frame-1.png canned.png
+  hdr-shoot --camera "exec:echo \$RF_THETA_RAD \$RF_EXPOSURE_S >> log.txt && cp canned.png \$RF_OUT" --theta-deg 60 --out-dir e
+  [ "$(wc -l < log.txt)" -eq 4 ]
+  [ "$(tail -1 log.txt)" = "1.0471975511965976 1" ]
+  cmp e/frame-2.png canned.png
+  run --separate-stderr hdr-shoot --camera "exec:exit 3" --theta-deg 60 --out-dir f
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == "hdr-shoot: exit 3: the exec camera failed (exit 3) for the frame of 1/50 s" ]]
+  [ ! -e f/bracket.json ]
+}
+
+@test "hdr-shoot gphoto2: lists and downloads through libgphoto2's Directory Browse camera" {
+  mkdir -p card/DCIM
+  hdr-shoot --theta-deg 40 --out-dir card/DCIM
+  run hdr-shoot --camera "gphoto2:Directory Browse@disk:$PWD/card" --list /DCIM
+  [ "$status" -eq 0 ]
+  [[ "$output" == *"/DCIM/frame-0.png"* && "$output" == *"/DCIM/frame-3.png"* ]]
+  hdr-shoot --camera "gphoto2:Directory Browse@disk:$PWD/card" --download /DCIM/frame-2.png --out-dir got
+  cmp got/frame-2.png card/DCIM/frame-2.png
+  run --separate-stderr hdr-shoot --camera "gphoto2:No Such Camera@disk:$PWD/card" --list /
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *'no camera model "No Such Camera" in libgphoto2'* ]]
+  run --separate-stderr hdr-shoot --camera "gphoto2:Directory Browse@disk:$PWD/card" --download /DCIM/nope.png --out-dir got
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == "hdr-shoot: gphoto2:Directory Browse@disk:$PWD/card: cannot download /DCIM/nope.png: "* ]]
+}
+
+@test "hdr-merge: the response recovered from virtual-rig brackets, and the radiance within 1%" {
+  # 24 brackets over four scenes, noise off: what is left is the response and 8-bit quantisation
+  i=0
+  for s in bottle board figure diffuse-sphere; do
+    for k in 0 1 2 3 4 5; do
+      hdr-shoot --camera sim:$s --theta-deg $((10 + 12 * k)) --phi-deg $((50 * k)) --id $i --out-dir b/$i --full-well 0 --width 48 --height 48
+      i=$((i + 1))
+    done
+  done
+  run --separate-stderr hdr-merge --calibrate b/*/bracket.json -o response.json
+  [ "$status" -eq 0 ]
+  [ -z "$stderr" ]
+  jq -e '.converged and .exposure_ratios_equal == false and (.inverse[1][128] == 1)' response.json
+  # monotone in every channel, and the camera's own curve (z / 128)^2.2 within 3% over codes 32-250 (measured:
+  # 2.6%, at the darker codes) and 5% over 16-31, where few pixels fall (measured: 4.4%)
+  jq -e '[.inverse[] | . as $c | range(1; 256) | $c[.] >= $c[. - 1]] | all' response.json
+  jq -e '[.inverse[] | . as $c | range(32; 251) | ($c[.] / pow(. / 128; 2.2) - 1) | fabs] | max < 0.03' response.json
+  jq -e '[.inverse[] | . as $c | range(16; 32) | ($c[.] / pow(. / 128; 2.2) - 1) | fabs] | max < 0.05' response.json
+  hdr-shoot --camera sim:bottle --theta-deg 40 --phi-deg 120 --id 99 --out-dir m --full-well 0 --width 48 --height 48
+  run --separate-stderr hdr-merge m/bracket.json --response response.json -o merged.exr
+  [ "$status" -eq 0 ]
+  rig-render --scene bottle --theta-deg 40 --phi-deg 120 --width 48 --height 48 -o truth.exr
+  # well exposed: some frame sees the pixel at codes 64-235 (radiance 1.2e-3 to 1.05 at gain 40, 20-1000 ms)
+  e=$(exr-rel merged.exr truth.exr 1.2e-3 1.05)
+  echo "merged against the known radiance: $e" >&3
+  jq -e '.mean < 0.01 and .p90 < 0.01 and .n > 1000' <<<"$e"
+  # with the camera's noise on, the same merge is as good as the noise allows (2% per frame at code 64)
+  hdr-shoot --camera sim:bottle --theta-deg 40 --phi-deg 120 --id 99 --out-dir n --width 48 --height 48
+  hdr-merge n/bracket.json --response response.json -o noisy.exr 2>/dev/null
+  jq -e '.mean < 0.02' <<<"$(exr-rel noisy.exr truth.exr 1.2e-3 1.05)"
+}
+
+@test "hdr-merge: equal exposure steps warn; saturated and black pixels are counted; bad input is one line" {
+  for k in 0 1 2; do
+    hdr-shoot --camera sim:board --theta-deg $((20 + 20 * k)) --phi-deg $((90 * k)) --id $k --out-dir q$k --exposures-ms 20,80,320,1280
+  done
+  run --separate-stderr hdr-merge --calibrate q0/bracket.json q1/bracket.json q2/bracket.json -o r.json
+  [ "$status" -eq 0 ]
+  [[ "$stderr" == *"the exposures step by one ratio: the response is only weakly determined"* ]]
+  jq -e '.exposure_ratios_equal' r.json
+  hdr-shoot --theta-deg 30 --out-dir s --exposures-ms 1000,2000 --gain 400
+  run --separate-stderr hdr-merge s/bracket.json -o s.exr
+  [ "$status" -eq 0 ]
+  [[ "$stderr" =~ ^"hdr-merge: s/bracket.json: "[1-9][0-9]*" pixels saturated in every frame (the shortest exposure used), "[0-9]+" black in every frame" ]]
+  echo '{"schema": "rf/bracket/1", "camera": "x", "frames": [{"file": "q0/frame-0.png", "exposure_s": 0}]}' > bad.json
+  run --separate-stderr hdr-merge bad.json -o x.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error hdr-merge bad.json "frames[0].exposure_s"
+  echo '{"schema": "rf/bracket/1", "camera": "x", "frames": [{"file": "q0/nope.png", "exposure_s": 0.1}]}' > miss.json
+  run --separate-stderr hdr-merge miss.json -o x.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error hdr-merge q0/nope.png ""
+  hdr-shoot --theta-deg 30 --out-dir big --width 80 --height 80
+  jq '.frames[1].file = "big/frame-1.png"' q0/bracket.json > mixed.json
+  run --separate-stderr hdr-merge mixed.json -o x.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error hdr-merge big/frame-1.png "not the size of the bracket's first frame"
+  [ ! -e x.exr ]
+}
