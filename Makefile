@@ -57,6 +57,9 @@ build/png-diff: build/tests/tools/png_diff.o $(LIB)
 build/bench-geometry: build/tests/bench/bench_geometry.o $(LIB)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
+build/bench-hdr: build/tests/bench/bench_hdr.o $(LIB)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
 build/bench-exr-read: build/tests/bench/bench_exr_read.o
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
@@ -76,11 +79,12 @@ bench: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory bench-run
 
-bench-run: all build/bench-geometry build/bench-exr-read build/png-diff
+bench-run: all build/bench-geometry build/bench-exr-read build/png-diff build/bench-hdr build/exr-rel
 	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
 	tests/bench/bench-field.sh
 	tests/bench/bench-adaptive.sh
 	tests/bench/bench-viewer.sh
+	tests/bench/bench-hdr.sh
 
 # the parts alone
 bench-geometry: deps
@@ -89,6 +93,9 @@ bench-field: deps
 	$(MAKE) --no-print-directory all build/bench-exr-read && tests/bench/bench-field.sh
 bench-adaptive: deps
 	$(MAKE) --no-print-directory all && tests/bench/bench-adaptive.sh
+bench-hdr: deps
+	scripts/install-deps bench
+	$(MAKE) --no-print-directory all build/bench-hdr build/exr-rel && tests/bench/bench-hdr.sh
 bench-viewer: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory all build/png-diff && tests/bench/bench-viewer.sh
@@ -116,5 +123,5 @@ view: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-viewer demo report view clean
+.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-viewer bench-hdr demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

@@ -132,3 +132,19 @@ load helpers
   assert_one_line_error hdr-merge big/frame-1.png "not the size of the bracket's first frame"
   [ ! -e x.exr ]
 }
+
+@test "hdr-merge on the real Memorial Church sequence agrees with OpenCV's Robertson (when both are here)" {
+  M=${MEMORIAL:-$ROOT/../shared/data/hdr/memorial}
+  [ -f "$M/memorial0066.png" ] || skip "the Memorial Church frames are not here ($M); it is not copied into the project"
+  /usr/bin/python3 -c 'import cv2' 2>/dev/null || skip "python3-opencv is not installed (scripts/install-deps bench installs it)"
+  jq -n --arg m "$M" '{schema: "rf/bracket/1", camera: "memorial", frames: [["memorial0066.png", 1], ["memorial0068.png", 0.25],
+    ["memorial0070.png", 0.0625], ["memorial0071.png", 0.03125]] | map({file: ($m + "/" + .[0]), exposure_s: .[1]})}' > mem.json
+  hdr-merge --calibrate mem.json -o r.json
+  run --separate-stderr hdr-merge mem.json --response r.json -o ours.exr
+  [[ "$stderr" == *"saturated in every frame"* ]]   # the church windows: counted, not zeroed
+  a=$("$ROOT/tests/tools/opencv-robertson" mem.json ours.exr r.json)
+  echo "against OpenCV 4.6: $a" >&3
+  # the same estimator on the same codes: measured 1.4% apart on average (OpenCV stops after 30 iterations from a
+  # linear start, ours at the fixed point), 2.8% at the 90th percentile
+  jq -e '.mean < 0.03 and .p90 < 0.05 and .pixels > 200000' <<<"$a"
+}
