@@ -20,7 +20,7 @@ FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
 PIPELINE := adaptive
-SESSION_VARS := N0 M MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA WIDTH HEIGHT BOX SCHEME \
+SESSION_VARS := N0 M MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA EXPOSURES_MS CAL_N WIDTH HEIGHT BOX SCHEME \
   REF_N REF_SEED
 FIELD_TRI = $(FINAL_TRI)
 FIELD_CAPTURE = $(FINAL_CAPTURE)
@@ -34,7 +34,7 @@ $(SESSION)/iter/000/set.json: | $(SESSION_JSON)
 
 # Per iteration j: capture and triangulate S_j; refine-next writes errors and inner products of j, then S_j+1.
 define iteration
-$(SESSION)/iter/$(call it,$(1))/capture.json: $(SESSION)/iter/$(call it,$(1))/set.json
+$(SESSION)/iter/$(call it,$(1))/capture.json: $(SESSION)/iter/$(call it,$(1))/set.json $(CAPTURE_NEEDS)
 	@mkdir -p $(SESSION)/images
 	$$(step) $$(call capture,iter/$(call it,$(1))/set.json,images,iter/$(call it,$(1))/capture.json)
 
@@ -53,7 +53,7 @@ $(SESSION)/iter/$(call it,$(1))/errors.json: $(SESSION)/iter/$(call it,$(2))/set
 endef
 $(foreach j,$(filter-out $(ITERATIONS),$(ITERS)),$(eval $(call iteration,$(j),$(shell echo $$(($(j) + 1))))))
 
-$(FINAL_CAPTURE): $(FINAL_SET)
+$(FINAL_CAPTURE): $(FINAL_SET) $(CAPTURE_NEEDS)
 	@mkdir -p $(SESSION)/images
 	$(step) $(call capture,$(call in_session,$<),images,$(call in_session,$@))
 

@@ -15,8 +15,12 @@ SEED ?= 1
 SCENE ?= bottle
 KERNEL ?= narrow
 # sim: the virtual rig renders SCENE; replay:PATH answers from a dense data set (a folder with set.json and images/,
-# or an RTI .lp file) with the nearest recorded direction.
+# or an RTI .lp file) with the nearest recorded direction; hdr-sim: the virtual rig's camera takes a bracket of 8-bit
+# frames per direction (response curve, noise, saturation; EXPOSURES_MS), merged with the response that
+# hdr-merge --calibrate recovered from CAL_N brackets first (response.json).
 CAMERA ?= sim
+EXPOSURES_MS ?= 20,80,200,1000
+CAL_N ?= 12
 WIDTH ?= 64
 HEIGHT ?= 64
 BOX ?= 1
@@ -36,6 +40,10 @@ RENDER_FLAGS = --scene $(SCENE) --kernel $(KERNEL) --width $(WIDTH) --height $(H
 # last, so it means all images are there). The rig is one physical thing: captures take its lock.
 ifeq ($(CAMERA),sim)
 capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) --record $(3)
+else ifeq ($(CAMERA),hdr-sim)
+capture = flock rig.lock $(RF_ROOT)/pipelines/capture-hdr $(BIN) $(SCENE) $(KERNEL) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) \
+  response.json $(1) $(2) $(3)
+CAPTURE_NEEDS := $(SESSION)/response.json
 else
 capture = flock rig.lock $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
 endif
@@ -66,7 +74,7 @@ $(REF_SET):
 	@mkdir -p $(@D)
 	$(step) $(BIN)/fixed-pattern -n $(REF_N) --seed $(REF_SEED) --kernel $(KERNEL) -o $(call in_session,$@)
 
-$(REF_CAPTURE): $(REF_SET)
+$(REF_CAPTURE): $(REF_SET) $(CAPTURE_NEEDS)
 	@mkdir -p $(SESSION)/ref/images
 	$(step) $(call capture,$(call in_session,$<),ref/images,$(call in_session,$@))
 
@@ -74,6 +82,16 @@ $(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/sse-eval $(call in_session,$<) --images images --reference $(call in_session,$(REF_SET)) \
 	  --reference-images ref/images --box $(BOX) --scheme $(SCHEME) -o $(call in_session,$@)
+
+# hdr-sim: the camera's response, recovered once from CAL_N brackets of even directions (section 5.1)
+$(SESSION)/calibration/set.json:
+	@mkdir -p $(@D)
+	$(step) $(BIN)/fixed-pattern -n $(CAL_N) --seed 7 -o calibration/set.json
+$(SESSION)/response.json: $(SESSION)/calibration/set.json
+	$(step) bash -c 'for id in $$(jq -r ".directions[].id" calibration/set.json); do \
+	  $(BIN)/hdr-shoot --camera sim:$(SCENE) --set calibration/set.json --id $$id --width $(WIDTH) --height $(HEIGHT) \
+	    --exposures-ms $(EXPOSURES_MS) --out-dir calibration/shots/$$id 2>/dev/null; done && \
+	  $(BIN)/hdr-merge --calibrate calibration/shots/*/bracket.json -o response.json'
 
 # session.json records the settings a session was started with; a later run with other settings (which Make
 # would otherwise mix with the files already there) stops with one line saying which differ. SESSION_VARS: the

@@ -11,7 +11,7 @@ SET := $(SESSION)/iter/000/set.json
 TRI := $(SESSION)/iter/000/tri.json
 CAPTURE := $(SESSION)/iter/000/capture.json
 PIPELINE := fixed
-SESSION_VARS := N SEED MODE SCENE KERNEL CAMERA WIDTH HEIGHT BOX SCHEME REF_N REF_SEED
+SESSION_VARS := N SEED MODE SCENE KERNEL CAMERA EXPOSURES_MS CAL_N WIDTH HEIGHT BOX SCHEME REF_N REF_SEED
 FIELD_TRI = $(TRI)
 FIELD_CAPTURE = $(CAPTURE)
 include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
@@ -22,7 +22,7 @@ $(SET): | $(SESSION_JSON)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/fixed-pattern -n $(N) --seed $(SEED) --mode $(MODE) --kernel $(KERNEL) -o $(call in_session,$@)
 
-$(CAPTURE): $(SET)
+$(CAPTURE): $(SET) $(CAPTURE_NEEDS)
 	@mkdir -p $(SESSION)/images
 	$(step) $(call capture,$(call in_session,$<),images,$(call in_session,$@))
 

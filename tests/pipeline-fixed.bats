@@ -58,3 +58,20 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   [ "$status" -eq 0 ]
   [ -s s/light/turned.json ]
 }
+
+@test "fixed.mk CAMERA=hdr-sim: every image merged from a bracket with the session's recovered response" {
+  run fixed SESSION=h N=24 CAMERA=hdr-sim CAL_N=8 REF_N=30 WIDTH=32 HEIGHT=32
+  [ "$status" -eq 0 ]
+  jq -e '.converged and .brackets == 8' h/response.json
+  [ "$(ls h/shots | wc -l)" -eq 24 ] && [ "$(ls h/ref/images-shots | wc -l)" -eq 30 ]   # a bracket per direction
+  jq -e '.camera == "hdr-sim:bottle" and (.images | length) == 24' h/iter/000/capture.json
+  jq -e '(.frames | length) == 4 and .frames[3].label == "1"' h/shots/5/bracket.json
+  # a merged image against the direct render of its direction: the same up to one scale, the camera's noise
+  # (about 1%) and a response from only 8 small brackets (4% off at code 64): measured 3.9% on average
+  t=$(jq '.directions[] | select(.id == 5) | .theta_rad * 57.29577951308232' h/iter/000/set.json)
+  p=$(jq '.directions[] | select(.id == 5) | .phi_rad * 57.29577951308232' h/iter/000/set.json)
+  rig-render --theta-deg "$t" --phi-deg "$p" --width 32 --height 32 -o direct.exr
+  jq -e '.mean < 0.05' <<<"$(exr-rel h/images/5.exr direct.exr 1.2e-3 1.05)"
+  run fixed SESSION=h N=24 CAMERA=hdr-sim CAL_N=8 REF_N=30 WIDTH=32 HEIGHT=32
+  [[ "$output" == *"Nothing to be done"* ]]
+}
