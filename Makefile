@@ -13,7 +13,7 @@ SHELL := bash
 .SECONDARY:
 
 VERSION := 0.1.0
-PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2
+PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2 pugixml
 CXX ?= g++
 CXXFLAGS ?= -O2
 CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP
@@ -41,7 +41,7 @@ bin/%: build/tools/%/main.o $(LIB)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
-build/lib/core/core_test.o: CPPFLAGS += -DRF_SOURCE_DIR='"$(CURDIR)"'
+build/lib/core/core_test.o build/lib/rig/fixture_test.o: CPPFLAGS += -DRF_SOURCE_DIR='"$(CURDIR)"'
 build/unit-tests: $(TEST_SRCS:%.cpp=build/%.o) $(LIB)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) -lgtest -lgtest_main -pthread
 
