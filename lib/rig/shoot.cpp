@@ -9,7 +9,9 @@
 #include "core/files.hpp"
 #include "rig/kernel.hpp"
 #include "rig/replay.hpp"
+#include "rig/rig_setup.hpp"
 #include "rig/scene.hpp"
+#include "rig/stage.hpp"
 
 namespace rf {
 
@@ -75,8 +77,34 @@ Shot shoot(const std::string& camera, const ShotRequest& req) {
     const std::string scene = camera == "sim" ? "bottle" : camera.substr(4);
     RenderOptions opt;
     opt.width = req.width, opt.height = req.height;
-    const Image radiance = render(make_scene(scene), Camera(), load_kernel(req.kernel), req.dir, opt);
-    return expose_all(radiance, req);
+    if (req.rig.empty()) return expose_all(render(make_scene(scene), Camera(), load_kernel(req.kernel), req.dir, opt), req);
+    // the virtual rig as DMX left it: the head that is on, through the hidden geometry
+    const Rig rig = read_rig(req.rig);
+    const RigState st = read_rig_state(req.rig_state, rig);
+    const Stage stage = hidden_stage();
+    int lit = -1;
+    for (size_t k = 0; k < rig.heads.size(); ++k)
+      if (st.heads[k].on) {
+        if (lit >= 0) throw Error(req.rig_state, "", "more than one head is on: the virtual rig lights one at a time");
+        lit = static_cast<int>(k);
+      }
+    if (lit < 0) throw Error(req.rig_state, "", "no head is on: run dmx-aim first");
+    int sh = 0;
+    while (sh < static_cast<int>(stage.heads.size()) && stage.heads[sh].name != rig.heads[lit].name) ++sh;
+    if (sh == static_cast<int>(stage.heads.size())) throw Error(req.rig, "heads", "the virtual rig has no head "" + rig.heads[lit].name + """);
+    const HeadState& hs = st.heads[lit];
+    const Spot sp = spot(stage, sh, hs.pan_deg, hs.tilt_deg);
+    Shot s;
+    if (!sp.on_cloth) {
+      Image black = render(make_scene("empty"), Camera(), load_kernel("narrow"), Vec3(0, 0, 1), opt);
+      s = expose_all(black, req);
+    } else {
+      Image radiance = render(make_scene(scene), Camera(), load_kernel(hs.frost ? "wide" : "narrow"), sp.dir, opt);
+      for (float& v : radiance.rgb) v = static_cast<float>(v * sp.irradiance / kStageUnitIrradiance);
+      s = expose_all(radiance, req);
+      s.lit_dir = sp.dir;
+    }
+    return s;
   }
   if (camera.rfind("replay:", 0) == 0) {
     const DenseSource src = open_dense_source(camera.substr(7));

@@ -14,6 +14,9 @@
 namespace rf {
 
 struct ShotRequest {
+  // The light: a direction and kernel, or (when rig is set) what the DMX side told the virtual rig: its state
+  // decoded through the hidden stage into the spot's direction, irradiance and the kernel of its iris and frost.
+  std::string rig, rig_state;
   Vec3 dir;
   std::string kernel = "narrow";
   std::vector<double> exposures_s;

@@ -28,6 +28,10 @@ struct Stage {
   std::vector<HeadPose> heads;
 };
 
+// The irradiance the virtual rig's camera counts as 1 (a typical spot's): its images are the scene lit by the
+// spot's direction, times the spot's irradiance over this.
+constexpr double kStageUnitIrradiance = 2.5e-4;
+
 // Two heads on the floor either side of the object, turned differently: the truth the tests recover.
 Stage hidden_stage();
 

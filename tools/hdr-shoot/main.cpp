@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   tool.app.add_option("--read-noise", req.camera.read_noise, "sim: read noise, electrons")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   tool.app.add_option("--seed", req.camera.seed, "sim: noise seed")->capture_default_str();
+  tool.app.add_option("--rig", req.rig, "sim: light the scene as the DMX side left the virtual rig (rf/rig/1) ...");
+  tool.app.add_option("--rig-state", req.rig_state, "... in this state (rf/rig-state/1, written by dmx-aim)");
   tool.app.add_option("--out-dir", out_dir, "folder for the frames (frame-<k>.png)");
   tool.app.add_option("-o,--output", out, "bracket manifest (default: <out-dir>/bracket.json)");
   tool.app.add_option("--list", list, "gphoto2: list the files in this camera folder and exit");
@@ -63,8 +65,10 @@ int main(int argc, char** argv) {
       if (!set.kernels[i].empty() && req.kernel == "narrow") req.kernel = set.kernels[i];
     } else if (theta_deg >= 0) {
       req.dir = rf::dir_from_theta_phi(theta_deg * M_PI / 180, phi_deg * M_PI / 180), req.id = std::max(id, 0);
+    } else if (!req.rig.empty() && !req.rig_state.empty()) {
+      req.id = std::max(id, 0);
     } else {
-      throw rf::Error("", "", "give --set and --id, or --theta-deg");
+      throw rf::Error("", "", "give --set and --id, --theta-deg, or --rig and --rig-state");
     }
     for (double ms : exposures_ms) {
       if (!(ms > 0)) throw rf::Error("", "--exposures-ms", "exposures must be positive");

@@ -1,0 +1,107 @@
+#include "rig/dmx.hpp"
+
+#include <arpa/inet.h>
+#include <netdb.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "core/error.hpp"
+
+namespace rf {
+
+namespace {
+void put16(std::vector<uint8_t>& p, size_t at, int v) { p[at] = static_cast<uint8_t>(v >> 8), p[at + 1] = static_cast<uint8_t>(v); }
+void put32(std::vector<uint8_t>& p, size_t at, uint32_t v) {
+  for (int k = 0; k < 4; ++k) p[at + k] = static_cast<uint8_t>(v >> (24 - 8 * k));
+}
+}  // namespace
+
+std::vector<uint8_t> e131_packet(const Universe& u, int universe, uint8_t sequence, const std::array<uint8_t, 16>& cid,
+                                 const std::string& source_name, uint8_t priority) {
+  if (universe < 1 || universe > 63999) throw Error("", "universe", "E1.31 universes are 1-63999, not " + std::to_string(universe));
+  std::vector<uint8_t> p(638, 0);
+  // root layer
+  put16(p, 0, 0x0010);  // preamble size
+  put16(p, 2, 0x0000);  // post-amble size
+  std::memcpy(&p[4], "ASC-E1.17\0\0\0", 12);
+  put16(p, 16, 0x7000 | (638 - 16));  // flags and length
+  put32(p, 18, 0x00000004);           // VECTOR_ROOT_E131_DATA
+  std::memcpy(&p[22], cid.data(), 16);
+  // framing layer
+  put16(p, 38, 0x7000 | (638 - 38));
+  put32(p, 40, 0x00000002);  // VECTOR_E131_DATA_PACKET
+  std::strncpy(reinterpret_cast<char*>(&p[44]), source_name.c_str(), 63);
+  p[108] = priority;
+  put16(p, 109, 0);  // synchronization address
+  p[111] = sequence;
+  p[112] = 0;  // options
+  put16(p, 113, universe);
+  // DMP layer
+  put16(p, 115, 0x7000 | (638 - 115));
+  p[117] = 0x02;      // VECTOR_DMP_SET_PROPERTY
+  p[118] = 0xa1;      // address type and data type
+  put16(p, 119, 0);   // first property address
+  put16(p, 121, 1);   // address increment
+  put16(p, 123, 513); // property value count: start code + 512
+  p[125] = 0;         // start code
+  std::memcpy(&p[126], u.data(), 512);
+  return p;
+}
+
+std::vector<uint8_t> artdmx_packet(const Universe& u, int port_address, uint8_t sequence) {
+  if (port_address < 0 || port_address > 32767) throw Error("", "universe", "Art-Net port-addresses are 0-32767");
+  std::vector<uint8_t> p(18 + 512, 0);
+  std::memcpy(&p[0], "Art-Net\0", 8);
+  p[8] = 0x00, p[9] = 0x50;   // OpCode ArtDmx 0x5000, little-endian
+  p[10] = 0, p[11] = 14;      // protocol version 14
+  p[12] = sequence;
+  p[13] = 0;                  // physical
+  p[14] = static_cast<uint8_t>(port_address & 0xff);         // SubUni
+  p[15] = static_cast<uint8_t>((port_address >> 8) & 0x7f);  // Net
+  p[16] = 512 >> 8, p[17] = 512 & 0xff;                      // length, big-endian
+  std::memcpy(&p[18], u.data(), 512);
+  return p;
+}
+
+DmxTarget parse_dmx_target(const std::string& spec) {
+  DmxTarget t;
+  if (spec == "sim" || spec.rfind("sim:", 0) == 0) return t;
+  const auto colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  if ((kind != "sacn" && kind != "artnet") || colon == std::string::npos || colon + 1 == spec.size())
+    throw Error("", "--dmx", "\"" + spec + "\" is not sim, sacn:HOST[:UNIVERSE] or artnet:HOST[:UNIVERSE]");
+  t.kind = kind == "sacn" ? DmxTarget::sacn : DmxTarget::artnet;
+  std::string rest = spec.substr(colon + 1);
+  t.universe = t.kind == DmxTarget::sacn ? 1 : 0;
+  const auto c2 = rest.rfind(':');
+  if (c2 != std::string::npos) t.universe = std::atoi(rest.substr(c2 + 1).c_str()), rest = rest.substr(0, c2);
+  t.host = rest;
+  return t;
+}
+
+void send_dmx(const DmxTarget& t, const Universe& u, uint8_t sequence) {
+  if (t.kind == DmxTarget::sim) return;
+  std::array<uint8_t, 16> cid{{'r', 'f', '-', 'd', 'm', 'x', '-', 'a', 'i', 'm', 0, 0, 0, 0, 0, 1}};
+  const std::vector<uint8_t> p = t.kind == DmxTarget::sacn ? e131_packet(u, t.universe, sequence, cid, "rf dmx-aim")
+                                                           : artdmx_packet(u, t.universe, sequence);
+  addrinfo hints{}, *res = nullptr;
+  hints.ai_family = AF_INET, hints.ai_socktype = SOCK_DGRAM;
+  const std::string port = t.kind == DmxTarget::sacn ? "5568" : "6454";
+  const int rc = getaddrinfo(t.host.c_str(), port.c_str(), &hints, &res);
+  if (rc != 0) throw Error(t.host, "", std::string("cannot resolve the DMX receiver: ") + gai_strerror(rc));
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) {
+    freeaddrinfo(res);
+    throw Error(t.host, "", std::string("cannot open a UDP socket: ") + std::strerror(errno));
+  }
+  const ssize_t n = sendto(fd, p.data(), p.size(), 0, res->ai_addr, res->ai_addrlen);
+  const int err = errno;
+  close(fd);
+  freeaddrinfo(res);
+  if (n != static_cast<ssize_t>(p.size())) throw Error(t.host, "", std::string("cannot send the DMX frame: ") + std::strerror(err));
+}
+
+}  // namespace rf

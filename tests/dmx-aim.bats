@@ -1,0 +1,111 @@
+#!/usr/bin/env bats
+# dmx-aim from the outside: the calibration's head, pan and tilt in 16-bit DMX, the kernel's iris and frost, the
+# settle time from the head's travel, the virtual rig lit as DMX left it, and E1.31 / Art-Net on the wire.
+bats_require_minimum_version 1.5.0
+load helpers
+
+setup_file() {
+  cd "$BATS_FILE_TMPDIR"
+  make -s -f "$ROOT/pipelines/calibrate.mk" SESSION=. STEP_DEG=10 PAN_DEG=0,350 TILT_DEG=135,265 SIZE=160 >/dev/null 2>&1
+  cp -r "$ROOT/tests/data/fixtures" "$ROOT/tests/data/rig.json" .
+}
+setup() { cd "$BATS_FILE_TMPDIR"; rm -f rig-state.json; }
+
+@test "dmx-aim: no arguments print usage and exit 2; --help exits 0" {
+  run --separate-stderr dmx-aim
+  [ "$status" -eq 2 ]
+  run dmx-aim --help
+  [ "$status" -eq 0 ]
+}
+
+@test "dmx-aim sim: the head's channels, the kernel's iris and frost, the others dark, the sequence counting" {
+  dmx-aim --theta-deg 40 --phi-deg 30 -o a.json
+  head=$(jq -r .head a.json)
+  base=$(jq -r --arg h "$head" '.heads[] | select(.name == $h) | .address' rig.json)
+  # 16-bit pan over 430 degrees: coarse on the head's first channel, fine on its third
+  pan16=$(jq "[.channels[0].value, .channels[2].value] | .[0] * 256 + .[1]" a.json)
+  close "$(jq .pan_deg a.json)" "$(jq -n "$pan16 / 65535 * 430")" 1e-9
+  jq -e '.channels[5].value == 16 and .channels[6].value == 255 and .channels[7].value == 38 and .channels[14].value == 0' a.json
+  [ "$(jq -r '.channels[0].channel' a.json)" -eq "$base" ]
+  jq -e --arg h "$head" '[.heads[] | select(.name != $h) | .on] == [false]' rig-state.json
+  other=$(jq -r --arg h "$head" '.heads[] | select(.name != $h) | .address' rig.json)
+  [ "$(jq ".universe[$other - 1 + 6]" rig-state.json)" -eq 0 ]   # its dimmer
+  dmx-aim --theta-deg 40 --phi-deg 30 --kernel wide -o w.json
+  jq -e '.channels[7].value == 126 and .channels[14].value == 103 and .frost and .sequence == 2' w.json
+}
+
+@test "dmx-aim: the settle time is the slower axis's travel plus the settle" {
+  dmx-aim --theta-deg 30 --phi-deg 100 -o a.json
+  dmx-aim --theta-deg 60 --phi-deg 250 -o b.json
+  if [ "$(jq -r .head a.json)" = "$(jq -r .head b.json)" ]; then
+    want=$(jq -n --slurpfile a a.json --slurpfile b b.json \
+      '[(($b[0].pan_deg - $a[0].pan_deg) | fabs) / 143, (($b[0].tilt_deg - $a[0].tilt_deg) | fabs) / 135] | max + 0.3')
+    close "$(jq .settle_s b.json)" "$want" 1e-9
+  fi
+  # aiming again where the head already is: only the settle
+  dmx-aim --theta-deg 60 --phi-deg 250 -o c.json
+  close "$(jq .settle_s c.json)" 0.3 1e-9
+}
+
+@test "dmx-aim + hdr-shoot: the virtual rig lights the direction asked for, through its hidden geometry" {
+  for dir in "40 30" "15 200" "70 300"; do
+    set -- $dir
+    dmx-aim --theta-deg "$1" --phi-deg "$2" -o aim.json
+    hdr-shoot --camera sim:board --rig rig.json --rig-state rig-state.json --out-dir shot
+    # the calibration's error and the 16-bit steps together: within 0.1 degree (the unit test: 0.03 at worst)
+    jq -e -n --slurpfile b shot/bracket.json --argjson t "$1" --argjson p "$2" '
+      ($b[0].theta_rad) as $bt | ($b[0].phi_rad) as $bp | ($t * 0.017453292519943295) as $rt | ($p * 0.017453292519943295) as $rp
+      | (($bt | sin) * ($rt | sin) * (($bp - $rp) | cos) + ($bt | cos) * ($rt | cos)) | acos * 57.29577951308232 < 0.1'
+  done
+}
+
+@test "dmx-aim sacn / artnet: the frame on the wire carries the universe, and the sequence number counts" {
+  command -v python3 >/dev/null || skip "python3 is not installed"
+  recv() {  # PORT COUNT OUT: the payloads of COUNT datagrams to 127.0.0.1:PORT, hex, one per line
+    python3 -c '
+import socket, sys
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", int(sys.argv[1]))); s.settimeout(20)
+open(sys.argv[3] + ".ready", "w").close()
+with open(sys.argv[3], "w") as f:
+    for _ in range(int(sys.argv[2])): f.write(s.recv(2048).hex() + "\n")' "$@"
+  }
+  recv 5568 2 sacn.hex & pid=$!
+  for _ in $(seq 50); do [ -e sacn.hex.ready ] && break; sleep 0.1; done
+  dmx-aim --theta-deg 40 --phi-deg 30 --dmx sacn:127.0.0.1:7 --no-wait -o a.json
+  dmx-aim --theta-deg 41 --phi-deg 30 --dmx sacn:127.0.0.1:7 --no-wait -o b.json
+  wait $pid
+  p=$(sed -n 2p sacn.hex)
+  [ ${#p} -eq $((638 * 2)) ]
+  [ "${p:8:18}" = "4153432d45312e3137" ]                 # ASC-E1.17
+  [ "${p:226:4}" = "0007" ]                              # universe 7
+  [ $((16#${p:222:2})) -eq "$(jq .sequence b.json)" ]    # sequence
+  # the DMX slots are the rig state's universe
+  want=$(jq -r '.universe | map(. as $v | "0123456789abcdef" | .[($v / 16 | floor):($v / 16 | floor) + 1] + .[($v % 16):($v % 16) + 1]) | join("")' rig-state.json)
+  [ "${p:252}" = "$want" ]
+  recv 6454 1 art.hex & pid=$!
+  for _ in $(seq 50); do [ -e art.hex.ready ] && break; sleep 0.1; done
+  dmx-aim --theta-deg 40 --phi-deg 30 --dmx artnet:127.0.0.1:3 --no-wait -o c.json
+  wait $pid
+  a=$(cat art.hex)
+  [ "${a:0:16}" = "4172742d4e657400" ] && [ "${a:16:4}" = "0050" ] && [ "${a:28:4}" = "0300" ] && [ "${a:32:4}" = "0200" ]
+}
+
+@test "dmx-aim: what cannot be done is one line, and the rig state stays as it was" {
+  dmx-aim --theta-deg 40 -o a.json
+  cp rig-state.json before.json
+  run --separate-stderr dmx-aim --theta-deg 120 -o x.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == "dmx-aim: calibration.json: no head reaches theta 120."* ]]
+  run --separate-stderr dmx-aim --theta-deg 40 --kernel "$ROOT/tests/data/kernel-spot.json" -o x.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error dmx-aim "$ROOT/tests/data/kernel-spot.json" "iris_percent"
+  jq '.heads[1].address = 10' rig.json > overlap.json
+  run --separate-stderr dmx-aim --rig overlap.json --theta-deg 40 -o x.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error dmx-aim overlap.json "share DMX channels"
+  run --separate-stderr dmx-aim --theta-deg 40 --dmx dmx512 -o x.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *'"dmx512" is not sim, sacn:HOST[:UNIVERSE] or artnet:HOST[:UNIVERSE]'* ]]
+  cmp rig-state.json before.json
+  [ ! -e x.json ]
+}
