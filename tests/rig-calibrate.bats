@@ -1,6 +1,7 @@
 #!/usr/bin/env bats
 # rig-calibrate and pipelines/calibrate.mk from the outside (the accuracy against the hidden truth is the unit test
-# Calibration.TheRecoveredMappingHitsTheTruthWithinHalfADegree: 0.03 degrees at worst, brightness within 1.7%).
+# Calibration.TheRecoveredMappingHitsTheTruthWithinHalfADegree: 0.1 degrees at worst up to the horizon, brightness
+# within 0.8%).
 bats_require_minimum_version 1.5.0
 load helpers
 

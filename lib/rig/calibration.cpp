@@ -11,9 +11,10 @@
 
 namespace rf {
 
-CalSample measure_photo(const Image& img, double threshold) {
+CalSample measure_photo(const Image& img, double threshold, double radius_px) {
   MapLight how;
   how.projection = Projection::fisheye;
+  how.lens.radius = radius_px;
   double peak = 0;
   for (size_t i = 0; i < img.rgb.size(); i += 3) peak = std::max(peak, double(img.rgb[i] + img.rgb[i + 1] + img.rgb[i + 2]));
   CalSample s;
@@ -84,7 +85,8 @@ class Grid {
     const double turn = 360.0 / step_;
     wrap_ = std::abs(turn - std::round(turn)) < 1e-9 && max_pan + 1 >= std::round(turn) ? static_cast<int>(std::round(turn)) : 0;
   }
-  // Catmull-Rom in pan and tilt over the 4 x 4 samples around (pan, tilt); false where one is missing or unlit.
+  // Catmull-Rom in pan and tilt over the 4 x 4 samples around (pan, tilt); bilinear over the 2 x 2 where the 4 x 4
+  // is not all lit; false where those are not either.
   bool eval(double pan, double tilt, Vec3* dir, double* brightness) const {
     const double x = (pan - pan0_) / step_, y = (tilt - tilt0_) / step_;
     const int i = static_cast<int>(std::floor(x)), j = static_cast<int>(std::floor(y));
@@ -97,12 +99,23 @@ class Grid {
     w(u, wu), w(v, wv);
     Vec3 d = Vec3::Zero();
     double b = 0;
-    for (int a = 0; a < 4; ++a)
-      for (int c = 0; c < 4; ++c) {
+    bool full = true;
+    for (int a = 0; a < 4 && full; ++a)
+      for (int c = 0; c < 4 && full; ++c) {
         const CalSample* s = at(i - 1 + a, j - 1 + c);
-        if (!s || !s->lit) return false;
+        if (!s || !s->lit) { full = false; break; }
         d += wu[a] * wv[c] * s->dir, b += wu[a] * wv[c] * s->brightness;
       }
+    if (!full) {  // at the edge of what the heads reach (the floor, the table's ends): bilinear on the 2 x 2
+      d = Vec3::Zero(), b = 0;
+      for (int a = 0; a < 2; ++a)
+        for (int c = 0; c < 2; ++c) {
+          const CalSample* s = at(i + a, j + c);
+          if (!s || !s->lit) return false;
+          const double w = (a ? u : 1 - u) * (c ? v : 1 - v);
+          d += w * s->dir, b += w * s->brightness;
+        }
+    }
     *dir = d.normalized(), *brightness = b;
     return true;
   }

@@ -22,8 +22,9 @@ struct CalSample {
   int pixels = 0;
 };
 
-// One fish-eye photograph (equidistant, looking up, top toward +y; radius = half the image).
-CalSample measure_photo(const Image& fisheye, double threshold);
+// One fish-eye photograph (equidistant, looking up, top toward +y, centred; radius_px: pixels from the centre to 90
+// degrees).
+CalSample measure_photo(const Image& fisheye, double threshold, double radius_px);
 
 struct RigCalibration {
   std::vector<std::string> heads;

@@ -23,7 +23,7 @@ const RigCalibration& calibrated() {
     for (int h = 0; h < 2; ++h)
       for (int pan = 0; pan < 360; pan += 10)
         for (int tilt = 135; tilt <= 265; tilt += 10) {
-          CalSample s = measure_photo(fisheye_photo(st, h, pan, tilt, 192), 0.05);
+          CalSample s = measure_photo(fisheye_photo(st, h, pan, tilt, 192), 0.05, kFisheyeRadiusFraction * 192);
           s.head = h, s.pan_deg = pan, s.tilt_deg = tilt;
           c.samples.push_back(s);
         }
@@ -34,14 +34,14 @@ const RigCalibration& calibrated() {
 
 TEST(Calibration, APhotoGivesTheSpotsDirectionAndBrightness) {
   const Stage st = hidden_stage();
-  const CalSample s = measure_photo(fisheye_photo(st, 0, 40, 200, 256), 0.05);
+  const CalSample s = measure_photo(fisheye_photo(st, 0, 40, 200, 256), 0.05, kFisheyeRadiusFraction * 256);
   const Spot truth = spot(st, 0, 40, 200);
   ASSERT_TRUE(s.lit && truth.on_cloth);
   EXPECT_LT(std::acos(std::min(1.0, s.dir.dot(truth.dir))), 0.2 * kDeg);
   EXPECT_NEAR(s.brightness / truth.irradiance, 1, 0.03);  // the spot's own irradiance, from its pixels
   // a beam on the floor: nothing lit
   EXPECT_FALSE(spot(st, 0, 0, 0).on_cloth);
-  EXPECT_FALSE(measure_photo(fisheye_photo(st, 0, 0, 0, 64), 0.05).lit);
+  EXPECT_FALSE(measure_photo(fisheye_photo(st, 0, 0, 0, 64), 0.05, kFisheyeRadiusFraction * 64).lit);
 }
 
 TEST(Calibration, TheRecoveredMappingHitsTheTruthWithinHalfADegree) {
@@ -49,7 +49,7 @@ TEST(Calibration, TheRecoveredMappingHitsTheTruthWithinHalfADegree) {
   const RigCalibration& c = calibrated();
   std::vector<double> err, ratio;
   int reached = 0, asked = 0;
-  for (int t = 5; t <= 75; t += 7)
+  for (int t = 5; t <= 89; t += 7)
     for (int p = 0; p < 360; p += 13) {
       const Vec3 d = dir_from_theta_phi(t * kDeg, p * kDeg);
       ++asked;
@@ -84,7 +84,7 @@ TEST(Calibration, TheRecoveredMappingHitsTheTruthWithinHalfADegree) {
   }
   std::printf("      %d of %d directions reached; aim error median %.3f, worst %.3f degrees; irradiance varies %.2fx, "
               "corrected within %.2f%%\n", reached, asked, err[err.size() / 2], err.back(), fall, 100 * flat);
-  EXPECT_GT(reached, asked * 9 / 10);
+  EXPECT_EQ(reached, asked);  // theta 5-89: the whole upper hemisphere
   EXPECT_LT(err.back(), 0.5);
   EXPECT_LT(flat, 0.02);
   EXPECT_GT(fall, 1.2);  // there is a fall-off to flatten

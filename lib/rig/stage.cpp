@@ -85,7 +85,7 @@ Image fisheye_photo(const Stage& s, int head, double pan_deg, double tilt_deg, i
   Image img;
   img.width = img.height = size;
   img.rgb.assign(static_cast<size_t>(size) * size * 3, 0.f);
-  const double R = size / 2.0;
+  const double C = size / 2.0, R = kFisheyeRadiusFraction * size, rho_max = 0.5 / kFisheyeRadiusFraction;
   // Only the pixels around the spot can be lit: the bounding box of the cone's rim as the lens sees it (the
   // whole image when a rim ray misses the cloth). Each pixel integrates 4 x 4 samples, as a sensor does.
   int x0 = 0, x1 = size - 1, y0 = 0, y1 = size - 1;
@@ -101,7 +101,7 @@ Image fisheye_photo(const Stage& s, int head, double pan_deg, double tilt_deg, i
       const Vec3 w = q.normalized();
       const double theta = std::acos(std::clamp(w.z(), -1.0, 1.0)), rho = theta / (M_PI / 2);
       const double sn = rho > 0 ? std::sin(theta) / rho : M_PI / 2;
-      const double px = -w.x() / sn * R + R, py = R - w.y() / sn * R;
+      const double px = -w.x() / sn * R + C, py = C - w.y() / sn * R;
       bx0 = std::min(bx0, px), bx1 = std::max(bx1, px), by0 = std::min(by0, py), by1 = std::max(by1, py);
     }
     if (all) {
@@ -115,9 +115,9 @@ Image fisheye_photo(const Stage& s, int head, double pan_deg, double tilt_deg, i
       double sum = 0;
       for (int sy = 0; sy < kSub; ++sy)
         for (int sx = 0; sx < kSub; ++sx) {
-          const double u = (x + (sx + 0.5) / kSub - R) / R, v = (R - (y + (sy + 0.5) / kSub)) / R;
+          const double u = (x + (sx + 0.5) / kSub - C) / R, v = (C - (y + (sy + 0.5) / kSub)) / R;
           const double rho = std::hypot(u, v);
-          if (rho > 1) continue;  // the lens sees the upper hemisphere
+          if (rho > rho_max) continue;  // the image circle
           const double theta = M_PI / 2 * rho, sn = rho > 0 ? std::sin(theta) / rho : M_PI / 2;
           const Vec3 w(-u * sn, v * sn, std::cos(theta));
           Vec3 q;

@@ -49,7 +49,9 @@ struct Spot {
 Spot spot(const Stage& s, int head, double pan_deg, double tilt_deg);
 
 // The calibration camera (section 5.2): a fish-eye at the object looking up, equidistant, image top toward +y (the
-// weights tool's "fisheye" projection); each pixel the cloth's radiance in that direction, with the head's spot.
+// weights tool's "fisheye" projection), 90 degrees at 0.4 x the size from the centre, so that it sees 22 degrees
+// below the horizon; each pixel the cloth's radiance in that direction (4 x 4 samples), with the head's spot.
+constexpr double kFisheyeRadiusFraction = 0.4;
 Image fisheye_photo(const Stage& s, int head, double pan_deg, double tilt_deg, int size);
 
 }  // namespace rf

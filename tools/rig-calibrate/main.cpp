@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
       rf::json heads = rf::json::array();
       for (const auto& h : st.heads) heads.push_back(h.name);
       rf::json doc{{"schema", "rf/photos/1"}, {"camera", "sim:fisheye"}, {"projection", "fisheye"}, {"heads", heads},
+                   {"lens_radius_px", rf::kFisheyeRadiusFraction * size},
                    {"step_deg", step}, {"photos", list}};
       doc["producer"] = rf::producer(tool.name(), tool.args(), {});
       rf::write_manifest(out_dir + "/photos.json", doc, "photos");
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
         const rf::Image img = rf::read_exr(file);
         rf::check_finite(img, file);
         if (img.width != img.height) throw rf::Error(file, "", "a fish-eye photograph must be square (the lens circle fills it)");
-        rf::CalSample s = rf::measure_photo(img, threshold);
+        rf::CalSample s = rf::measure_photo(img, threshold, doc.value("lens_radius_px", img.width / 2.0));
         s.head = p["head"], s.pan_deg = p["pan_deg"], s.tilt_deg = p["tilt_deg"];
         c.samples.push_back(s);
       }
