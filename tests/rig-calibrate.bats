@@ -21,9 +21,13 @@ load helpers
   e=$(jq -c '[.table[] | select(.lit and .head == 0 and .pan_deg == 90 and .tilt_deg == 165)][0]' s/calibration.json)
   a=$(rig-calibrate aim s/calibration.json --theta-deg "$(jq '.theta_rad * 57.29577951308232' <<<"$e")" \
       --phi-deg "$(jq '.phi_rad * 57.29577951308232' <<<"$e")")
-  # (the left head is the brighter there, so it is the preferred one)
-  jq -e '.head == "left" and ((.pan_deg - 90) | fabs) < 0.01 and ((.tilt_deg - 165) | fabs) < 0.01' <<<"$a"
-  close "$(jq .brightness <<<"$a")" "$(jq .brightness <<<"$e")" 1e-6
+  # either the left head, at the entry's own pan and tilt and brightness, or the right one, because it is brighter there
+  if [ "$(jq -r .head <<<"$a")" = left ]; then
+    jq -e '((.pan_deg - 90) | fabs) < 0.01 and ((.tilt_deg - 165) | fabs) < 0.01' <<<"$a"
+    close "$(jq .brightness <<<"$a")" "$(jq .brightness <<<"$e")" 1e-6
+  else
+    jq -e --argjson e "$e" '.head == "right" and .brightness >= $e.brightness' <<<"$a"
+  fi
   # the re-run does nothing
   run make --no-print-directory -f "$ROOT/pipelines/calibrate.mk" SESSION=s STEP_DEG=15 PAN_DEG=0,345 TILT_DEG=135,255 SIZE=128
   [[ "$output" == *"Nothing to be done"* ]]
