@@ -107,7 +107,7 @@ bench-quick: deps
 DEMO_SESSION ?= demo-session
 demo: deps
 	$(MAKE) --no-print-directory all
-	$(MAKE) --no-print-directory -f pipelines/demo.mk SESSION=$(DEMO_SESSION) summary
+	$(MAKE) --no-print-directory -f pipelines/demo.mk SESSION=$(DEMO_SESSION) $(if $(CAMERA),CAMERA=$(CAMERA)) summary
 
 # make report [SESSION=dir]: one HTML page with the plots and renders of a session (default: the demo's)
 SESSION ?= $(DEMO_SESSION)

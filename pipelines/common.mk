@@ -18,9 +18,15 @@ KERNEL ?= narrow
 # or an RTI .lp file) with the nearest recorded direction; hdr-sim: the virtual rig's camera takes a bracket of 8-bit
 # frames per direction (response curve, noise, saturation; EXPOSURES_MS), merged with the response that
 # hdr-merge --calibrate recovered from CAL_N brackets first (response.json).
+# rig-sim: the whole virtual rig: dmx-aim (DMX=sim, or sacn:HOST / artnet:HOST) points its calibrated heads
+# (RIG, calibrated first by calibrate.mk into calibration.json), hdr-shoot photographs the scene as the DMX side
+# left it, hdr-merge merges and divides the brightness out.
 CAMERA ?= sim
 EXPOSURES_MS ?= 20,80,200,1000
 CAL_N ?= 12
+DMX ?= sim
+RIG ?= $(RF_ROOT)/tests/data/rig.json
+CAL_STEP_DEG ?= 10
 WIDTH ?= 64
 HEIGHT ?= 64
 BOX ?= 1
@@ -44,6 +50,10 @@ else ifeq ($(CAMERA),hdr-sim)
 capture = flock rig.lock $(RF_ROOT)/pipelines/capture-hdr $(BIN) $(SCENE) $(KERNEL) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) \
   response.json $(1) $(2) $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json
+else ifeq ($(CAMERA),rig-sim)
+capture = flock rig.lock $(RF_ROOT)/pipelines/capture-rig $(BIN) $(SCENE) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(DMX) \
+  $(1) $(2) $(3)
+CAPTURE_NEEDS := $(SESSION)/response.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
 else
 capture = flock rig.lock $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
 endif
@@ -87,11 +97,25 @@ $(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE)
 $(SESSION)/calibration/set.json:
 	@mkdir -p $(@D)
 	$(step) $(BIN)/fixed-pattern -n $(CAL_N) --seed 7 -o calibration/set.json
+ifeq ($(CAMERA),rig-sim)
+# the rig: its heads copied in (with their fixture files), its geometry calibrated (section 5.2), and the response
+# from brackets taken through it
+$(SESSION)/rig/rig.json: $(RIG)
+	@mkdir -p $(@D)
+	cp -r $(dir $(RIG))fixtures $(@D)/ && jq '.heads[].fixture |= sub("^.*/fixtures/"; "fixtures/")' $< > $@.tmp && mv $@.tmp $@
+$(SESSION)/calibration.json:
+	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) STEP_DEG=$(CAL_STEP_DEG)
+$(SESSION)/response.json: $(SESSION)/calibration/set.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
+	$(step) bash -c 'flock rig.lock $(RF_ROOT)/pipelines/capture-rig $(BIN) $(SCENE) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(DMX) \
+	  calibration/set.json calibration/images calibration/capture.json no && \
+	  $(BIN)/hdr-merge --calibrate calibration/images-shots/*/bracket.json -o response.json'
+else
 $(SESSION)/response.json: $(SESSION)/calibration/set.json
 	$(step) bash -c 'for id in $$(jq -r ".directions[].id" calibration/set.json); do \
 	  $(BIN)/hdr-shoot --camera sim:$(SCENE) --set calibration/set.json --id $$id --width $(WIDTH) --height $(HEIGHT) \
 	    --exposures-ms $(EXPOSURES_MS) --out-dir calibration/shots/$$id 2>/dev/null; done && \
 	  $(BIN)/hdr-merge --calibrate calibration/shots/*/bracket.json -o response.json'
+endif
 
 # session.json records the settings a session was started with; a later run with other settings (which Make
 # would otherwise mix with the files already there) stops with one line saying which differ. SESSION_VARS: the

@@ -75,3 +75,23 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   run fixed SESSION=h N=24 CAMERA=hdr-sim CAL_N=8 REF_N=30 WIDTH=32 HEIGHT=32
   [[ "$output" == *"Nothing to be done"* ]]
 }
+
+@test "fixed.mk CAMERA=rig-sim: calibrated heads aimed over DMX, brackets, merged, the brightness divided out" {
+  run fixed SESSION=r N=24 CAMERA=rig-sim CAL_N=8 CAL_STEP_DEG=15 REF_N=30 WIDTH=32 HEIGHT=32
+  [ "$status" -eq 0 ]
+  jq -e '.converged and .brackets == 8' r/response.json
+  jq -e '.heads == ["left", "right"]' r/calibration.json
+  [ "$(ls r/shots | wc -l)" -eq 24 ]
+  jq -e '.schema == "rf/aim/1" and (.head == "left" or .head == "right") and .dmx == "sim" and .brightness > 0.3' r/shots/3/aim.json
+  # after dividing by the brightness factor, every image is the same multiple of the direct render of its
+  # direction: the tent's fall-off (2x) is gone up to the calibration, the response and the noise (measured 3%)
+  for i in 1 9 17; do
+    t=$(jq ".directions[] | select(.id == $i) | .theta_rad * 57.29577951308232" r/iter/000/set.json)
+    p=$(jq ".directions[] | select(.id == $i) | .phi_rad * 57.29577951308232" r/iter/000/set.json)
+    rig-render --theta-deg "$t" --phi-deg "$p" --width 32 --height 32 -o d$i.exr
+    exr-rel r/images/$i.exr d$i.exr 1.2e-3 1.05 | jq .scale
+  done > scales.txt
+  jq -s -e '(max / min) < 1.06' scales.txt
+  run fixed SESSION=r N=24 CAMERA=rig-sim CAL_N=8 CAL_STEP_DEG=15 REF_N=30 WIDTH=32 HEIGHT=32
+  [[ "$output" == *"Nothing to be done"* ]]
+}
