@@ -177,6 +177,13 @@ Solve solve_head(const RigCalibration& c, int head, const Vec3& d) {
 
 }  // namespace
 
+Aim aim_with(const RigCalibration& c, const Vec3& d, int head) {
+  const Solve s = solve_head(c, head, d);
+  Aim a;
+  if (s.ok) a = {head, s.pan, s.tilt, s.brightness};
+  return a;
+}
+
 Aim aim_for(const RigCalibration& c, const Vec3& d) {
   Aim best;
   for (int h = 0; h < static_cast<int>(c.heads.size()); ++h) {

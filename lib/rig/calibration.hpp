@@ -44,5 +44,7 @@ struct Aim {
 // (Catmull-Rom over pan and tilt), gives d: Gauss-Newton from the head's sample nearest to d, so it stays on that
 // sample's branch (a head also reaches a direction with pan + 180 and the tilt mirrored, or pan + 360).
 Aim aim_for(const RigCalibration& c, const Vec3& d);
+// The same with a given head (head = -1 in the result where it does not reach d).
+Aim aim_with(const RigCalibration& c, const Vec3& d, int head);
 
 }  // namespace rf

@@ -16,7 +16,7 @@
 int main(int argc, char** argv) {
   rf::Tool tool("dmx-aim", "Aim the rig at a light direction: head, pan, tilt, iris and frost over DMX.");
   std::string rig_path = "rig.json", cal_path = "calibration.json", state_path = "rig-state.json", dmx = "sim",
-              set_path, kernel = "narrow", out = "-";
+              set_path, kernel = "narrow", out = "-", head_name;
   int id = -1;
   double theta_deg = -1, phi_deg = 0;
   bool no_wait = false;
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   tool.app.add_option("--theta-deg", theta_deg, "or the direction: angle from the zenith");
   tool.app.add_option("--phi-deg", phi_deg, "azimuth")->capture_default_str();
   tool.app.add_option("--kernel", kernel, "narrow, wide, or a kernel file with iris_percent and frost")->capture_default_str();
+  tool.app.add_option("--head", head_name, "this head (rig-plan's choice) instead of the calibration's preferred one");
   tool.app.add_flag("--no-wait", no_wait, "send and return; do not wait for the head to settle");
   tool.app.add_option("-o,--output", out, "aim record (rf/aim/1), - for stdout")->capture_default_str();
   return tool.run(argc, argv, [&] {
@@ -48,9 +49,14 @@ int main(int argc, char** argv) {
     const rf::DmxTarget target = rf::parse_dmx_target(dmx);
     const rf::Rig rig = rf::read_rig(rig_path);
     const rf::RigCalibration cal = rf::read_calibration(cal_path);
-    const rf::Aim a = rf::aim_for(cal, d);
+    int want = -1;
+    if (!head_name.empty()) {
+      while (++want < static_cast<int>(cal.heads.size()) && cal.heads[want] != head_name) {}
+      if (want == static_cast<int>(cal.heads.size())) throw rf::Error(cal_path, "heads", "has no head \"" + head_name + "\"");
+    }
+    const rf::Aim a = want >= 0 ? rf::aim_with(cal, d, want) : rf::aim_for(cal, d);
     if (a.head < 0)
-      throw rf::Error(cal_path, "", "no head reaches theta " + std::to_string(rf::theta_of(d) * 180 / M_PI) + ", phi " +
+      throw rf::Error(cal_path, "", std::string(want >= 0 ? "head " + head_name + " does not reach" : "no head reaches") + " theta " + std::to_string(rf::theta_of(d) * 180 / M_PI) + ", phi " +
                                         std::to_string(rf::phi_of(d) * 180 / M_PI) + " degrees");
     size_t h = 0;
     while (h < rig.heads.size() && rig.heads[h].name != cal.heads[a.head]) ++h;
