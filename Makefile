@@ -85,6 +85,7 @@ bench-run: all build/bench-geometry build/bench-exr-read build/png-diff build/be
 	tests/bench/bench-adaptive.sh
 	tests/bench/bench-viewer.sh
 	tests/bench/bench-hdr.sh
+	tests/bench/bench-rig.sh
 
 # the parts alone
 bench-geometry: deps
@@ -96,6 +97,8 @@ bench-adaptive: deps
 bench-hdr: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory all build/bench-hdr build/exr-rel && tests/bench/bench-hdr.sh
+bench-rig: deps
+	$(MAKE) --no-print-directory all && tests/bench/bench-rig.sh
 bench-viewer: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory all build/png-diff && tests/bench/bench-viewer.sh
@@ -123,5 +126,5 @@ view: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-viewer bench-hdr demo report view clean
+.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-viewer bench-hdr bench-rig demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)
