@@ -11,7 +11,7 @@
 int main(int argc, char** argv) {
   rf::Tool tool("kernel-spectrum", "Power spectrum of a light's intensity along phi, with v10%/v50% and d10%/d50%.");
   std::string kernel, image, proj_s = "latlong", out = "-";
-  double theta_deg = 90, threshold = 0.05;
+  double theta_deg = 90, threshold = 0.05, radius = -1;
   int samples = 1440, keep = 360;
   auto* g_k = tool.app.add_option("--kernel", kernel, "narrow, wide, or a kernel file (rf/kernel/1)");
   auto* g_i = tool.app.add_option("--image", image, "a photographed light: environment map or calibration "
@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   tool.app.add_option("--theta-deg", theta_deg, "--kernel: the polar angle of the light's centre (90: the horizon, "
                                                 "where phi is arc length)")->check(CLI::Range(1.0, 179.0))
       ->capture_default_str();
+  tool.app.add_option("--fisheye-radius", radius, "--image fisheye: pixels from the centre to 90 degrees (default: half "
+                                                  "the shorter side; rig-calibrate's photographs: 0.4 x their size)");
   tool.app.add_option("--threshold", threshold, "--image: texels above this fraction of the brightest find the "
                                                 "centre")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   tool.app.add_option("--samples", samples, "azimuths sampled (the paper: 1440)")->check(CLI::Range(16, 1 << 20))
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     } else {
       rf::MapLight how;
       how.projection = rf::parse_projection(proj_s);
+      how.lens.radius = radius;
       const rf::Image map = rf::read_exr(image);
       rf::check_finite(map, image);
       const rf::MapProfile m = rf::with_file(image, [&] { return rf::map_profile(map, how, samples, threshold); });
