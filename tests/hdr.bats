@@ -148,3 +148,28 @@ load helpers
   # linear start, ours at the fixed point), 2.8% at the 90th percentile
   jq -e '.mean < 0.03 and .p90 < 0.05 and .pixels > 200000' <<<"$a"
 }
+
+@test "hdr-merge: linear frames (16-bit PNG, OpenEXR) need no response and give the radiance to 16-bit precision" {
+  rig-render --scene board --theta-deg 35 --phi-deg 200 --width 48 --height 48 -o truth.exr
+  # a linear camera: X = 40 L t, 16 bits, clipping at 1 (to-png --linear16 writes x 2^stops, clamped)
+  for t in 0.02 0.2 1; do
+    to-png truth.exr --linear16 --exposure "$(jq -n "40 * $t | log2")" -o "lin-$t.png" >/dev/null
+  done
+  jq -n '{schema: "rf/bracket/1", camera: "linear", frames: [[0.02, "lin-0.02.png"], [0.2, "lin-0.2.png"], [1, "lin-1.png"]]
+          | map({file: .[1], exposure_s: .[0]})}' > lin.json
+  run --separate-stderr hdr-merge lin.json -o lin.exr
+  [ "$status" -eq 0 ]
+  # merged = 40 L wherever some frame is unclipped and above 1e-4 (16-bit steps are 1.5e-5)
+  e=$(exr-rel lin.exr truth.exr 1e-4 1.2)
+  close "$(jq .scale <<<"$e")" 40 1e-3
+  jq -e '.p90 < 1e-3 and .worst < 0.02' <<<"$e"
+  # one EXR frame: nothing clips, the merge is the frame over its exposure, exactly
+  jq -n '{schema: "rf/bracket/1", camera: "renderer", frames: [{file: "truth.exr", exposure_s: 0.5}]}' > one.json
+  hdr-merge one.json -o two.exr
+  e=$(exr-rel two.exr truth.exr 1e-6 1e9)
+  close "$(jq .scale <<<"$e")" 2 1e-7
+  jq -e '.worst < 1e-6' <<<"$e"
+  run --separate-stderr hdr-merge --calibrate lin.json -o r.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error hdr-merge lin.json "need no response"
+}

@@ -16,13 +16,36 @@ Bracket read_bracket(const std::string& path) {
   return b;
 }
 
-Image8 read_frame(const std::string& path) {
+namespace {
+std::string extension(const std::string& path) {
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+}  // namespace
+
+bool is_linear_frame(const std::string& path) {
+  const std::string ext = extension(path);
+  return ext == "exr" || (ext == "png" && png_is_16bit(path));
+}
+
+Image read_linear_frame(const std::string& path, double* saturation) {
+  if (extension(path) == "exr") {
+    Image img = read_exr(path);
+    check_finite(img, path);
+    *saturation = INFINITY;
+    return img;
+  }
+  *saturation = 1;
+  return read_png16_linear(path);
+}
+
+Image8 read_frame(const std::string& path) {
+  const std::string ext = extension(path);
   if (ext == "png") return read_png(path);
   if (ext == "jpg" || ext == "jpeg") return read_jpeg8(path);
-  throw Error(path, "", "is not an 8-bit frame (.png, .jpg): other formats are not read yet");
+  throw Error(path, "", "is not a frame hdr-merge reads (8-bit .png or .jpg; 16-bit .png or .exr, linear)");
 }
 
 json response_to_json(const Calibration& cal, int brackets) {

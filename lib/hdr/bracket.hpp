@@ -23,6 +23,9 @@ struct Bracket {
 Bracket read_bracket(const std::string& path);
 // The frame's 8-bit codes: .png or .jpg/.jpeg by the file's name.
 Image8 read_frame(const std::string& path);
+// Linear frames: a 16-bit PNG (values 0-1, saturating at 1) or an OpenEXR (nothing saturates).
+bool is_linear_frame(const std::string& path);
+Image read_linear_frame(const std::string& path, double* saturation);
 
 json response_to_json(const Calibration& cal, int brackets);
 Response read_response(const std::string& path);

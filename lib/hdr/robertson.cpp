@@ -81,6 +81,48 @@ Image merge_robertson(const std::vector<Frame>& frames, const Response& r, Merge
   return out;
 }
 
+Image merge_linear(const std::vector<LinearFrame>& frames, MergeStats* stats) {
+  if (frames.empty()) throw Error("", "frames", "a bracket needs at least one frame");
+  const int w = frames[0].values->width, h = frames[0].values->height;
+  for (const auto& f : frames) {
+    if (f.values->width != w || f.values->height != h) throw Error("", "frames", "the frames differ in size");
+    if (!(f.exposure_s > 0)) throw Error("", "frames", "an exposure time must be positive");
+  }
+  size_t shortest = 0, longest = 0;
+  for (size_t i = 1; i < frames.size(); ++i) {
+    if (frames[i].exposure_s < frames[shortest].exposure_s) shortest = i;
+    if (frames[i].exposure_s > frames[longest].exposure_s) longest = i;
+  }
+  Image out;
+  out.width = w, out.height = h;
+  out.rgb.assign(static_cast<size_t>(w) * h * 3, 0.f);
+  long sat = 0, under = 0;
+  const long n = static_cast<long>(w) * h;
+#pragma omp parallel for schedule(static) reduction(+ : sat, under)
+  for (long p = 0; p < n; ++p) {
+    bool s = false, u = false;
+    for (int c = 0; c < 3; ++c) {
+      double num = 0, den = 0;
+      bool any_saturated = false;
+      for (const auto& f : frames) {
+        const double v = f.values->rgb[3 * p + c];
+        const bool clipped = v >= 0.995 * f.saturation;
+        any_saturated = any_saturated || clipped;
+        if (clipped || !(v > 0)) continue;
+        num += f.exposure_s * v, den += f.exposure_s * f.exposure_s;
+      }
+      double x;
+      if (den > 0) x = num / den;
+      else if (any_saturated) x = frames[shortest].values->rgb[3 * p + c] / frames[shortest].exposure_s, s = true;
+      else x = frames[longest].values->rgb[3 * p + c] / frames[longest].exposure_s, u = true;
+      out.rgb[3 * p + c] = static_cast<float>(x);
+    }
+    sat += s, under += u;
+  }
+  if (stats) stats->pixels = n, stats->saturated = sat, stats->underexposed = under;
+  return out;
+}
+
 namespace {
 
 // Pool-adjacent-violators: the non-decreasing sequence nearest to v in weighted least squares.

@@ -36,6 +36,16 @@ struct MergeStats {
 // saturates) or the longest (when it is black) and is counted, never silently set to 0 as OpenCV does.
 Image merge_robertson(const std::vector<Frame>& frames, const Response& r, MergeStats* stats);
 
+// Linear frames (16-bit PNG, OpenEXR): the same estimator with f^-1 the identity; the weight is 1 inside the
+// usable range and 0 at black and at `saturation` (within 0.5%), where a frame measures nothing. The same
+// fallbacks and counts as merge_robertson. saturation = infinity: nothing clips (a renderer's EXR frames).
+struct LinearFrame {
+  const Image* values;
+  double exposure_s;
+  double saturation;
+};
+Image merge_linear(const std::vector<LinearFrame>& frames, MergeStats* stats);
+
 struct Calibration {
   Response response;
   int iterations = 0;

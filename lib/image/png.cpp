@@ -67,4 +67,48 @@ Image8 read_png(const std::string& path) {
   return out;
 }
 
+bool png_is_16bit(const std::string& path) {
+  png_image p{};
+  p.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&p, path.c_str()))
+    throw Error(path, "", std::string("not a readable PNG: ") + p.message);
+  const bool linear = (p.format & PNG_FORMAT_FLAG_LINEAR) != 0;
+  png_image_free(&p);
+  return linear;
+}
+
+Image read_png16_linear(const std::string& path) {
+  png_image p{};
+  p.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&p, path.c_str()))
+    throw Error(path, "", std::string("not a readable PNG: ") + p.message);
+  p.format = PNG_FORMAT_LINEAR_RGB;
+  std::vector<uint16_t> buf(PNG_IMAGE_SIZE(p) / 2);
+  if (!png_image_finish_read(&p, nullptr, buf.data(), 0, nullptr)) {
+    png_image_free(&p);
+    throw Error(path, "", std::string("cannot decode PNG: ") + p.message);
+  }
+  Image img;
+  img.width = static_cast<int>(p.width), img.height = static_cast<int>(p.height);
+  img.rgb.resize(buf.size());
+  for (size_t i = 0; i < buf.size(); ++i) img.rgb[i] = buf[i] / 65535.0f;
+  return img;
+}
+
+void write_png16_linear(const std::string& path, const Image& img) {
+  if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3)
+    throw Error(path, "", "image has no pixels or a wrong buffer size");
+  std::vector<uint16_t> buf(img.rgb.size());
+  for (size_t i = 0; i < buf.size(); ++i)
+    buf[i] = static_cast<uint16_t>(std::lround(65535 * std::clamp(std::isnan(img.rgb[i]) ? 0.f : img.rgb[i], 0.f, 1.f)));
+  write_atomic(path, [&](const std::string& tmp) {
+    png_image p{};
+    p.version = PNG_IMAGE_VERSION;
+    p.width = img.width, p.height = img.height;
+    p.format = PNG_FORMAT_LINEAR_RGB;
+    if (!png_image_write_to_file(&p, tmp.c_str(), 0, buf.data(), 0, nullptr))
+      throw Error(path, "", std::string("cannot write PNG: ") + p.message);
+  });
+}
+
 }  // namespace rf

@@ -24,4 +24,9 @@ double auto_exposure(const Image& img, double percentile);
 void write_png(const std::string& path, const Image8& img);  // atomic, like every output
 Image8 read_png(const std::string& path);                    // any PNG, as 8-bit RGB
 
+// 16-bit PNGs hold linear values (a camera's raw-derived frames): 0-65535 for 0-1, no curve.
+bool png_is_16bit(const std::string& path);
+Image read_png16_linear(const std::string& path);           // values in [0, 1]
+void write_png16_linear(const std::string& path, const Image& img);  // clamped to [0, 1]
+
 }  // namespace rf
