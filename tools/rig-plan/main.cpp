@@ -4,6 +4,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 #include "core/manifest.hpp"
 #include "core/tool.hpp"
 #include "rig/plan.hpp"
@@ -18,7 +19,7 @@ void add(rf::PlanCost& a, const rf::PlanCost& b) { a.move_s += b.move_s, a.expos
 
 int main(int argc, char** argv) {
   rf::Tool tool("rig-plan", "Order a capture to shorten the heads' travel; estimate the rig time, as given and ordered.");
-  std::string set_path, rig_path = "rig.json", cal_path = "calibration.json", state_path, out = "-";
+  std::string set_path, rig_path = "rig.json", cal_path = "calibration.json", state_path, out = "-", missing;
   std::vector<double> exposures_ms{20, 80, 200, 1000};
   rf::CaptureTimes times;
   bool by_iteration = false;
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   tool.app.add_option("--calibration", cal_path, "the calibration (rf/calibration/1)")->capture_default_str();
   tool.app.add_option("--state", state_path, "where the heads start (rf/rig-state/1; default: pan 0, tilt 0)");
   tool.app.add_option("--iteration", only, "only the directions this iteration inserted (a capture step's)");
+  tool.app.add_option("--missing", missing, "only the directions without an image <folder>/<id>.exr yet (a capture step's)");
   tool.app.add_flag("--by-iteration", by_iteration, "each iteration's directions in turn (a whole adaptive session)");
   tool.app.add_option("--exposures-ms", exposures_ms, "the bracket")->delimiter(',')->capture_default_str();
   tool.app.add_option("--download-s", times.download_s, "per bracket: downloads and camera overhead")->capture_default_str();
@@ -43,8 +45,10 @@ int main(int argc, char** argv) {
     std::map<int, std::vector<size_t>> groups;
     for (size_t i = 0; i < set.ids.size(); ++i) {
       const int it = by_iteration ? set.inserted[i] : 0;
-      if (only < 0 || set.inserted[i] == only) groups[it].push_back(i);
+      if ((only < 0 || set.inserted[i] == only) && (missing.empty() || !rf::file_exists(missing + "/" + std::to_string(set.ids[i]) + ".exr")))
+        groups[it].push_back(i);
     }
+    if (groups.empty() && !missing.empty()) groups[0];  // every image there: nothing to plan
     if (groups.empty()) throw rf::Error(set_path, "directions", "has none of iteration " + std::to_string(only));
     rf::RigState given_state = state;
     rf::PlanCost given, ordered;
