@@ -114,3 +114,15 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   [[ "$stderr" == *"limits must grow from narrow to wide"* ]]
   [ ! -e bad.json ]
 }
+
+@test "adaptive.mk CAMERA=rig-sim: iterations and the two-level wide set captured through the rig, each in its plan's order" {
+  run make --no-print-directory -f "$ROOT/pipelines/two-level.mk" SESSION=r CAMERA=rig-sim CAL_N=6 CAL_STEP_DEG=15 \
+    N0=24 ITERATIONS=2 M=4 TOLERANCE=0 WIDTH=16 HEIGHT=16 REF_N=20 all two-level
+  [ "$status" -eq 0 ]
+  # each capture step's plan holds exactly the directions it had to take, and the shots follow it
+  jq -e '(.shots | length) == 4' r/iter/001/plan.json
+  [ "$(jq '.directions | length' r/two-level/wide.json)" -eq "$(jq '.shots | length' r/two-level/wide-plan.json)" ]
+  jq -e '.ordered.move_s <= .as_given.move_s' r/iter/000/plan.json
+  [ "$(ls r/two-level/wide-images | wc -l)" -eq "$(jq '.directions | length' r/two-level/wide.json)" ]
+  jq -e '.kernel == "wide" and .frost' "r/two-level/wide-images-shots/$(jq '.directions[0].id' r/two-level/wide.json)/aim.json"
+}
