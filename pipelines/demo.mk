@@ -1,7 +1,7 @@
 # The demo: an adaptive acquisition on the virtual rig (and its two-level field) against a fixed pattern of the
 # same count, both evaluated against the same dense reference and relit in real environment maps; then the report.
 #   make -f pipelines/demo.mk SESSION=demo-session [SCENE=bottle] [N0=64] [ITERATIONS=8] [M=16] [CAMERA=rig-sim]
-# CAMERA=rig-sim runs the whole virtual rig (calibration, DMX, brackets; about 6 minutes instead of 40 s).
+# CAMERA=rig-sim runs the whole virtual rig (calibration, DMX, brackets; about 4 minutes instead of 40 s).
 SHELL := bash
 .SHELLFLAGS := -euo pipefail -c
 RF_ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))..)
