@@ -157,7 +157,7 @@ $(OUT)/plots/spectra.png: $(SPECTRA) $(RF_ROOT)/pipelines/plots/spectra.gp
 $(OUT)/plots/edges.png: $(foreach n,$(NAMES),$(OUT)/data/$(n)-edges.dat) $(OUT)/data/$(firstword $(NAMES))-ref-edges.dat \
     $(SPECTRA) $(RF_ROOT)/pipelines/plots/edges.gp
 	@mkdir -p $(@D)
-	$(GNUPLOT) -e "names='$(NAMES)'; ref='$(firstword $(NAMES))-ref'; kernels='$(PLOT_KERNELS)'; dir='$(OUT)/data'; out='$@.tmp'; \
+	$(GNUPLOT) -e "names='$(NAMES)'; wides='$(foreach r,$(HAS_TWO_LEVEL),$(call run_name,$(r)))'; ref='$(firstword $(NAMES))-ref'; kernels='$(PLOT_KERNELS)'; dir='$(OUT)/data'; out='$@.tmp'; \
 	  $(foreach k,$(PLOT_KERNELS),d10_$(k)=$$(jq .d10_deg $(OUT)/data/spectrum-$(k).json); d50_$(k)=$$(jq .d50_deg $(OUT)/data/spectrum-$(k).json);)" \
 	  $(RF_ROOT)/pipelines/plots/edges.gp && mv $@.tmp $@
 

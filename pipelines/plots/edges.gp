@@ -1,6 +1,6 @@
 # Fig. 15: percentile plots of the angles between neighbouring directions (Delaunay edges), with the spacing each
 # kernel needs if frequencies below 10% (dashed) or 50% (dotted) of the power may be ignored.
-#   gnuplot -e "names='adaptive fixed'; ref='adaptive-ref'; kernels='narrow wide'; dir='report/data'; out='x.png';
+#   gnuplot -e "names='adaptive fixed'; wides='adaptive' (runs with a two-level field); ref='adaptive-ref'; kernels='narrow wide'; dir='report/data'; out='x.png';
 #               d10_narrow=..; d50_narrow=..; ..." edges.gp      (dir/NAME-edges.dat: angle_deg percentile wide)
 set output out
 set title "angles between neighbouring sample directions"
@@ -23,5 +23,5 @@ do for [k in kernels] {
 }
 plot sprintf("%s/%s-edges.dat", dir, ref) using 1:2 with lines lw 2 lc rgb "#1f77b4" title "dense reference", \
      for [n in names] sprintf("%s/%s-edges.dat", dir, n) using 1:2 with lines lw 2 title n, \
-     for [n in names] sprintf("%s/%s-edges.dat", dir, n) using ($3 > 0 ? $1 : 1/0):2 with points pt 6 ps 0.5 \
+     for [n in wides] sprintf("%s/%s-edges.dat", dir, n) using ($3 > 0 ? $1 : 1/0):2 with points pt 6 ps 0.5 \
        lc rgb "black" title sprintf("%s: an end re-recorded wide", n)
