@@ -91,10 +91,10 @@ $(1)/report/maps/$(5).exr: $(4)
 	cp $$< $$@.tmp && mv $$@.tmp $$@
 $(1)/report/light/$(5).json: $(3)tri.json $(1)/report/maps/$(5).exr
 	@mkdir -p $$(@D)
-	$$(call step,$(1)) $(BIN)/weights $(patsubst $(1)/%,%,$(3))tri.json --map report/maps/$(5).exr -o report/light/$(5).json
+	$$(call step,$(1)) $(BIN)/weights $(patsubst $(1)/%,%,$(3))tri.json --map report/maps/$(5).exr -q -o report/light/$(5).json
 $(1)/report/light/ref-$(5).json: $(1)/report/ref-tri.json $(1)/report/maps/$(5).exr
 	@mkdir -p $$(@D)
-	$$(call step,$(1)) $(BIN)/weights report/ref-tri.json --map report/maps/$(5).exr -o report/light/ref-$(5).json
+	$$(call step,$(1)) $(BIN)/weights report/ref-tri.json --map report/maps/$(5).exr -q -o report/light/ref-$(5).json
 $(1)/report/renders/$(5).exr: $(1)/report/light/$(5).json $(3)capture.json
 	@mkdir -p $$(@D)
 	$$(call step,$(1)) $(BIN)/relight report/light/$(5).json --images images -q -o report/renders/$(5).exr

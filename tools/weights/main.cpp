@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   tool.app.add_option("--scheme", scheme_s, "solid-angle (the paper's Eq. 11) or planar (exactly continuous)")
       ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
   tool.app.add_option("-o,--output", out, "manifest to write, - for stdout")->capture_default_str();
+  bool quiet = false;
+  tool.app.add_flag("-q,--quiet", quiet, "no note on the light from below the horizon (it is in the manifest's totals)");
   g_map->excludes(g_lights)->excludes(g_at)->excludes(g_atd);
   g_lights->excludes(g_at)->excludes(g_atd);
   g_at->excludes(g_atd);
@@ -142,7 +144,7 @@ int main(int argc, char** argv) {
     doc["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     rf::write_manifest(out, doc, "weights");
     const double worst = std::max({frac[0], frac[1], frac[2]});
-    if (worst > 0) {
+    if (worst > 0 && !quiet) {
       char msg[200];
       std::snprintf(msg, sizeof msg, "%.1f%% of the light comes from below the horizon and is dropped", 100 * worst);
       std::fprintf(stderr, "weights: %s: %s\n", light_file.c_str(), msg);
