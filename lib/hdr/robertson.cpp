@@ -31,18 +31,18 @@ Response linear_response() {
   return r;
 }
 
-Image merge_robertson(const std::vector<Frame>& frames, const Response& r, MergeStats* stats) {
-  if (frames.empty()) throw Error("", "frames", "a bracket needs at least one frame");
-  const int w = frames[0].codes->width, h = frames[0].codes->height;
-  for (const auto& f : frames) {
-    if (f.codes->width != w || f.codes->height != h) throw Error("", "frames", "the frames differ in size");
-    if (!(f.exposure_s > 0)) throw Error("", "frames", "an exposure time must be positive");
-  }
-  size_t shortest = 0, longest = 0;
-  for (size_t i = 1; i < frames.size(); ++i) {
-    if (frames[i].exposure_s < frames[shortest].exposure_s) shortest = i;
-    if (frames[i].exposure_s > frames[longest].exposure_s) longest = i;
-  }
+namespace {
+
+// Robertson's estimator x = sum w t v / sum w t^2 for any kind of frame. `sample(i, k)` gives frame i's value
+// v = f^-1(z) at sample k (pixel * 3 + channel), its weight and whether it is clipped. A pixel with no weight in
+// any frame takes the shortest exposure's estimate when it clips somewhere, else the longest's, and is counted.
+template <typename Sample>
+Image robertson_estimate(const std::vector<double>& t, int w, int h, const Sample& sample, MergeStats* stats) {
+  if (t.empty()) throw Error("", "frames", "a bracket needs at least one frame");
+  for (double x : t)
+    if (!(x > 0)) throw Error("", "frames", "an exposure time must be positive");
+  const size_t shortest = std::min_element(t.begin(), t.end()) - t.begin();
+  const size_t longest = std::max_element(t.begin(), t.end()) - t.begin();
   Image out;
   out.width = w, out.height = h;
   out.rgb.assign(static_cast<size_t>(w) * h * 3, 0.f);
@@ -52,28 +52,28 @@ Image merge_robertson(const std::vector<Frame>& frames, const Response& r, Merge
   for (long p = 0; p < n; ++p) {
     bool s = false, u = false;
     for (int c = 0; c < 3; ++c) {
+      const size_t k = static_cast<size_t>(3 * p + c);
       double num = 0, den = 0;
-      bool any_saturated = false;
-      for (const auto& f : frames) {
-        const int z = f.codes->rgb[3 * p + c];
-        const double wz = robertson_weight(z);
-        num += wz * f.exposure_s * r.inv[c][z];
-        den += wz * f.exposure_s * f.exposure_s;
-        any_saturated = any_saturated || z == kCodes - 1;
+      bool any_clipped = false;
+      for (size_t i = 0; i < t.size(); ++i) {
+        double v, wt;
+        bool clipped;
+        sample(i, k, &v, &wt, &clipped);
+        num += wt * t[i] * v, den += wt * t[i] * t[i];
+        any_clipped = any_clipped || clipped;
       }
       double x;
       if (den > 0) {
         x = num / den;
-      } else if (any_saturated) {
-        const Frame& f = frames[shortest];
-        x = r.inv[c][f.codes->rgb[3 * p + c]] / f.exposure_s;
-        s = true;
       } else {
-        const Frame& f = frames[longest];
-        x = r.inv[c][f.codes->rgb[3 * p + c]] / f.exposure_s;
-        u = true;
+        const size_t f = any_clipped ? shortest : longest;
+        double v, wt;
+        bool clipped;
+        sample(f, k, &v, &wt, &clipped);
+        x = v / t[f];
+        (any_clipped ? s : u) = true;
       }
-      out.rgb[3 * p + c] = static_cast<float>(x);
+      out.rgb[k] = static_cast<float>(x);
     }
     sat += s, under += u;
   }
@@ -81,46 +81,37 @@ Image merge_robertson(const std::vector<Frame>& frames, const Response& r, Merge
   return out;
 }
 
+}  // namespace
+
+Image merge_robertson(const std::vector<Frame>& frames, const Response& r, MergeStats* stats) {
+  if (frames.empty()) throw Error("", "frames", "a bracket needs at least one frame");
+  std::vector<double> t;
+  for (const auto& f : frames) {
+    if (f.codes->width != frames[0].codes->width || f.codes->height != frames[0].codes->height)
+      throw Error("", "frames", "the frames differ in size");
+    t.push_back(f.exposure_s);
+  }
+  return robertson_estimate(t, frames[0].codes->width, frames[0].codes->height,
+                            [&](size_t i, size_t k, double* v, double* w, bool* clipped) {
+                              const int z = frames[i].codes->rgb[k];
+                              *v = r.inv[k % 3][z], *w = robertson_weight(z), *clipped = z == kCodes - 1;
+                            }, stats);
+}
+
 Image merge_linear(const std::vector<LinearFrame>& frames, MergeStats* stats) {
   if (frames.empty()) throw Error("", "frames", "a bracket needs at least one frame");
-  const int w = frames[0].values->width, h = frames[0].values->height;
+  std::vector<double> t;
   for (const auto& f : frames) {
-    if (f.values->width != w || f.values->height != h) throw Error("", "frames", "the frames differ in size");
-    if (!(f.exposure_s > 0)) throw Error("", "frames", "an exposure time must be positive");
+    if (f.values->width != frames[0].values->width || f.values->height != frames[0].values->height)
+      throw Error("", "frames", "the frames differ in size");
+    t.push_back(f.exposure_s);
   }
-  size_t shortest = 0, longest = 0;
-  for (size_t i = 1; i < frames.size(); ++i) {
-    if (frames[i].exposure_s < frames[shortest].exposure_s) shortest = i;
-    if (frames[i].exposure_s > frames[longest].exposure_s) longest = i;
-  }
-  Image out;
-  out.width = w, out.height = h;
-  out.rgb.assign(static_cast<size_t>(w) * h * 3, 0.f);
-  long sat = 0, under = 0;
-  const long n = static_cast<long>(w) * h;
-#pragma omp parallel for schedule(static) reduction(+ : sat, under)
-  for (long p = 0; p < n; ++p) {
-    bool s = false, u = false;
-    for (int c = 0; c < 3; ++c) {
-      double num = 0, den = 0;
-      bool any_saturated = false;
-      for (const auto& f : frames) {
-        const double v = f.values->rgb[3 * p + c];
-        const bool clipped = v >= 0.995 * f.saturation;
-        any_saturated = any_saturated || clipped;
-        if (clipped || !(v > 0)) continue;
-        num += f.exposure_s * v, den += f.exposure_s * f.exposure_s;
-      }
-      double x;
-      if (den > 0) x = num / den;
-      else if (any_saturated) x = frames[shortest].values->rgb[3 * p + c] / frames[shortest].exposure_s, s = true;
-      else x = frames[longest].values->rgb[3 * p + c] / frames[longest].exposure_s, u = true;
-      out.rgb[3 * p + c] = static_cast<float>(x);
-    }
-    sat += s, under += u;
-  }
-  if (stats) stats->pixels = n, stats->saturated = sat, stats->underexposed = under;
-  return out;
+  return robertson_estimate(t, frames[0].values->width, frames[0].values->height,
+                            [&](size_t i, size_t k, double* v, double* w, bool* clipped) {
+                              *v = frames[i].values->rgb[k];
+                              *clipped = *v >= 0.995 * frames[i].saturation;
+                              *w = *clipped || !(*v > 0) ? 0 : 1;
+                            }, stats);
 }
 
 namespace {
