@@ -101,6 +101,43 @@ with open(sys.argv[3], "w") as f:
   jq -e -n --argjson got "$got" --slurpfile a a.json '[$a[0].channels[] | .value] as $v | $got.dmx[($a[0].channels[0].channel - 1):($a[0].channels[0].channel - 1 + ($v | length))] == $v'
 }
 
+@test "dmx-aim udmx / enttec: libusb sends exactly the expected transfers to emulated devices (umockdev)" {
+  command -v umockdev-run >/dev/null || skip "umockdev is not installed (scripts/install-deps installs it)"
+  dmx-aim --theta-deg 40 --phi-deg 30 -o sim.json   # the universe the rig state then holds is what must go out
+  mv rig-state.json want.json
+  u=$(jq -r '.universe | map(. as $v | [$v / 16 | floor, $v % 16] | map("0123456789abcdef"[.:.+1]) | join("")) | join("")' want.json)
+  # uDMX: one vendor control transfer, request 2, wValue 512 channels, wIndex 0, the 512 values
+  printf '@DEV /dev/bus/usb/001/002 (usbdevfs)\nUSBDEVFS_REAPURBNDELAY 0 2 0 0 0 520 512 0 4002000200000002%s\n' "$u" > udmx.ioctl
+  run --separate-stderr umockdev-run --device "$ROOT/tests/data/usb/udmx.umockdev" --ioctl /dev/bus/usb/001/002=udmx.ioctl -- \
+    dmx-aim --theta-deg 40 --phi-deg 30 --dmx udmx --no-wait -o u.json
+  [ "$status" -eq 0 ]
+  cmp <(jq -c .universe rig-state.json) <(jq -c .universe want.json)
+  # Enttec DMX USB Pro: FTDI reset, purge RX, purge TX, latency 2 ms, then 7E 06 01 02 00 <512> E7 on bulk endpoint 2
+  rm rig-state.json
+  printf '@DEV /dev/bus/usb/001/003 (usbdevfs)\n' > enttec.ioctl
+  for setup in 4000000001000000 4000010001000000 4000020001000000 4009020001000000; do
+    printf 'USBDEVFS_REAPURBNDELAY 0 2 0 0 0 8 0 0 %s\n' "$setup" >> enttec.ioctl
+  done
+  printf 'USBDEVFS_REAPURBNDELAY 0 3 2 0 0 518 518 0 7e06010200%se7\n' "$u" >> enttec.ioctl
+  run --separate-stderr umockdev-run --device "$ROOT/tests/data/usb/enttec.umockdev" --ioctl /dev/bus/usb/001/003=enttec.ioctl -- \
+    dmx-aim --theta-deg 40 --phi-deg 30 --dmx enttec:EN123456 --no-wait -o e.json
+  [ "$status" -eq 0 ]
+  jq -e '.dmx == "enttec:EN123456"' e.json
+  # a frame that differs from the expected one by its last byte is refused, and the rig state is left alone
+  rm rig-state.json
+  sed 's/e7$/e6/' enttec.ioctl > wrong.ioctl
+  run --separate-stderr umockdev-run --device "$ROOT/tests/data/usb/enttec.umockdev" --ioctl /dev/bus/usb/001/003=wrong.ioctl -- \
+    dmx-aim --theta-deg 40 --phi-deg 30 --dmx enttec --no-wait -o x.json
+  [ "$status" -ne 0 ]
+  [[ "$stderr" == *"dmx-aim: enttec: the frame did not go out: LIBUSB_ERROR_IO"* ]]
+  [ ! -e rig-state.json ] && [ ! -e x.json ]
+  # no such device: one line that says what to check
+  run --separate-stderr umockdev-run --device "$ROOT/tests/data/usb/udmx.umockdev" -- \
+    dmx-aim --theta-deg 40 --phi-deg 30 --dmx enttec:EN123456 --no-wait -o x.json
+  [ "$status" -ne 0 ]
+  [[ "$stderr" == *'dmx-aim: enttec:EN123456: no Enttec DMX USB Pro (0403:6001, "ENTTEC" / "DMX USB PRO") with serial EN123456 on the USB bus: is it plugged in?'* ]]
+}
+
 @test "dmx-aim: what cannot be done is one line, and the rig state stays as it was" {
   dmx-aim --theta-deg 40 -o a.json
   cp rig-state.json before.json
@@ -116,7 +153,7 @@ with open(sys.argv[3], "w") as f:
   assert_one_line_error dmx-aim overlap.json "share DMX channels"
   run --separate-stderr dmx-aim --theta-deg 40 --dmx dmx512 -o x.json
   [ "$status" -eq 1 ]
-  [[ "$stderr" == *'"dmx512" is not sim, sacn:HOST[:UNIVERSE] or artnet:HOST[:UNIVERSE]'* ]]
+  [[ "$stderr" == *'"dmx512" is not sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], udmx or enttec[:SERIAL]'* ]]
   cmp rig-state.json before.json
   [ ! -e x.json ]
 }

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "rig/dmx_usb.hpp"
 
 namespace rf {
 
@@ -69,10 +70,15 @@ std::vector<uint8_t> artdmx_packet(const Universe& u, int port_address, uint8_t 
 DmxTarget parse_dmx_target(const std::string& spec) {
   DmxTarget t;
   if (spec == "sim" || spec.rfind("sim:", 0) == 0) return t;
+  if (spec == "udmx") { t.kind = DmxTarget::udmx; return t; }
+  if (spec == "enttec" || spec.rfind("enttec:", 0) == 0) {
+    t.kind = DmxTarget::enttec, t.host = spec.size() > 7 ? spec.substr(7) : "";
+    return t;
+  }
   const auto colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   if ((kind != "sacn" && kind != "artnet") || colon == std::string::npos || colon + 1 == spec.size())
-    throw Error("", "--dmx", "\"" + spec + "\" is not sim, sacn:HOST[:UNIVERSE] or artnet:HOST[:UNIVERSE]");
+    throw Error("", "--dmx", "\"" + spec + "\" is not sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], udmx or enttec[:SERIAL]");
   t.kind = kind == "sacn" ? DmxTarget::sacn : DmxTarget::artnet;
   std::string rest = spec.substr(colon + 1);
   t.universe = t.kind == DmxTarget::sacn ? 1 : 0;
@@ -84,6 +90,8 @@ DmxTarget parse_dmx_target(const std::string& spec) {
 
 void send_dmx(const DmxTarget& t, const Universe& u, uint8_t sequence) {
   if (t.kind == DmxTarget::sim) return;
+  if (t.kind == DmxTarget::udmx) return send_udmx(u);
+  if (t.kind == DmxTarget::enttec) return send_enttec(u, t.host);
   std::array<uint8_t, 16> cid{{'r', 'f', '-', 'd', 'm', 'x', '-', 'a', 'i', 'm', 0, 0, 0, 0, 0, 1}};
   const std::vector<uint8_t> p = t.kind == DmxTarget::sacn ? e131_packet(u, t.universe, sequence, cid, "rf dmx-aim")
                                                            : artdmx_packet(u, t.universe, sequence);

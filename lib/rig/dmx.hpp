@@ -2,6 +2,7 @@
 //   sim:STATE           the virtual rig: the universe is written into the rig state file it reads (rig-state.json)
 //   sacn:HOST[:UNIV]    E1.31 (streaming ACN) unicast to HOST, UDP 5568
 //   artnet:HOST[:UNIV]  Art-Net ArtDmx unicast to HOST, UDP 6454 (UNIV: the 15-bit port-address)
+//   udmx, enttec[:SERIAL]  USB interfaces (dmx_usb.hpp)
 // Packets are built by pure functions (tested byte by byte against the standards' layouts).
 #pragma once
 #include <array>
@@ -22,8 +23,8 @@ std::vector<uint8_t> e131_packet(const Universe& u, int universe, uint8_t sequen
 std::vector<uint8_t> artdmx_packet(const Universe& u, int port_address, uint8_t sequence);
 
 struct DmxTarget {
-  enum Kind { sim, sacn, artnet } kind = sim;
-  std::string host;  // sacn / artnet
+  enum Kind { sim, sacn, artnet, udmx, enttec } kind = sim;
+  std::string host;  // sacn / artnet; enttec: the serial number wanted ("" = any)
   int universe = 1;  // E1.31 universes count from 1; Art-Net port-addresses from 0
 };
 DmxTarget parse_dmx_target(const std::string& spec);

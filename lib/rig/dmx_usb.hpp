@@ -1,0 +1,25 @@
+// USB DMX interfaces through libusb (paper section 5's rig: a PC and a DMX interface).
+//   udmx            Anyma uDMX (16c0:05dc): one vendor control transfer, request 2 (set channel range),
+//                   wValue = channels, wIndex = the first channel, the values as data
+//   enttec[:SERIAL] Enttec DMX USB Pro, an FTDI FT232R (0403:6001) whose sysfs strings name it (manufacturer
+//                   "ENTTEC", product "DMX USB PRO"; SERIAL picks one of several): FTDI reset, purge and latency
+//                   requests, then the framed packet 0x7E, label 6, length LSB MSB, start code 0 + 512 slots, 0xE7
+//                   on bulk endpoint 2
+// No device, no permission, a device gone mid-session: one clear error (the session stays resumable: the rig
+// state is written only after a frame was sent). Transfers that time out are retried twice.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rig/dmx.hpp"
+
+namespace rf {
+
+// The Enttec "Output Only Send DMX Packet" (label 6) message for a universe.
+std::vector<uint8_t> enttec_packet(const Universe& u);
+
+void send_udmx(const Universe& u);
+void send_enttec(const Universe& u, const std::string& serial);
+
+}  // namespace rf
