@@ -13,7 +13,7 @@ SHELL := bash
 .SECONDARY:
 
 VERSION := 0.1.0
-PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2 pugixml libusb-1.0
+PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2 pugixml libusb-1.0 libtiff-4
 CXX ?= g++
 CXXFLAGS ?= -O2
 CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP

@@ -149,7 +149,7 @@ load helpers
   jq -e '.mean < 0.03 and .p90 < 0.05 and .pixels > 200000' <<<"$a"
 }
 
-@test "hdr-merge: linear frames (16-bit PNG, OpenEXR) need no response and give the radiance to 16-bit precision" {
+@test "hdr-merge: linear frames (16-bit PNG or TIFF, OpenEXR) need no response and give the radiance to 16-bit precision" {
   rig-render --scene board --theta-deg 35 --phi-deg 200 --width 48 --height 48 -o truth.exr
   # a linear camera: X = 40 L t, 16 bits, clipping at 1 (to-png --linear16 writes x 2^stops, clamped)
   for t in 0.02 0.2 1; do
@@ -163,6 +163,11 @@ load helpers
   e=$(exr-rel lin.exr truth.exr 1e-4 1.2)
   close "$(jq .scale <<<"$e")" 40 1e-3
   jq -e '.p90 < 1e-3 and .worst < 0.02' <<<"$e"
+  # the same frames as 16-bit TIFFs merge to the same image
+  for t in 0.02 0.2 1; do to-png truth.exr --linear16 --exposure "$(jq -n "40 * $t | log2")" -o "lin-$t.tif" >/dev/null; done
+  jq '.frames |= map(.file |= sub("png$"; "tif"))' lin.json > tif.json
+  hdr-merge tif.json -o tif.exr
+  jq -e '.worst < 1e-6' <<<"$(exr-rel tif.exr lin.exr 1e-9 1e9)"
   # one EXR frame: nothing clips, the merge is the frame over its exposure, exactly
   jq -n '{schema: "rf/bracket/1", camera: "renderer", frames: [{file: "truth.exr", exposure_s: 0.5}]}' > one.json
   hdr-merge one.json -o two.exr

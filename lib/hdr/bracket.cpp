@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "image/jpeg.hpp"
+#include "image/tiff.hpp"
 
 namespace rf {
 
@@ -27,7 +28,7 @@ std::string extension(const std::string& path) {
 
 bool is_linear_frame(const std::string& path) {
   const std::string ext = extension(path);
-  return ext == "exr" || (ext == "png" && png_is_16bit(path));
+  return ext == "exr" || ext == "tif" || ext == "tiff" || (ext == "png" && png_is_16bit(path));
 }
 
 Image read_linear_frame(const std::string& path, double* saturation) {
@@ -38,14 +39,15 @@ Image read_linear_frame(const std::string& path, double* saturation) {
     return img;
   }
   *saturation = 1;
-  return read_png16_linear(path);
+  const std::string ext = extension(path);
+  return ext == "tif" || ext == "tiff" ? read_tiff16_linear(path) : read_png16_linear(path);
 }
 
 Image8 read_frame(const std::string& path) {
   const std::string ext = extension(path);
   if (ext == "png") return read_png(path);
   if (ext == "jpg" || ext == "jpeg") return read_jpeg8(path);
-  throw Error(path, "", "is not a frame hdr-merge reads (8-bit .png or .jpg; 16-bit .png or .exr, linear)");
+  throw Error(path, "", "is not a frame hdr-merge reads (8-bit .png or .jpg; linear: 16-bit .png or .tif, .exr)");
 }
 
 json response_to_json(const Calibration& cal, int brackets) {

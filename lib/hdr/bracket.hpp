@@ -23,7 +23,7 @@ struct Bracket {
 Bracket read_bracket(const std::string& path);
 // The frame's 8-bit codes: .png or .jpg/.jpeg by the file's name.
 Image8 read_frame(const std::string& path);
-// Linear frames: a 16-bit PNG (values 0-1, saturating at 1) or an OpenEXR (nothing saturates).
+// Linear frames: a 16-bit PNG or TIFF (values 0-1, saturating at 1) or an OpenEXR (nothing saturates).
 bool is_linear_frame(const std::string& path);
 Image read_linear_frame(const std::string& path, double* saturation);
 
