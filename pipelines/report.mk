@@ -18,20 +18,12 @@ PLOT_KERNELS ?= narrow wide
 OUT := $(SESSION)/report
 GNUPLOT := gnuplot -e "set terminal pngcairo size 720,560 font ',11'"
 
-RUNS := $(patsubst %/session.json,%,$(wildcard $(SESSION)/session.json $(SESSION)/*/session.json))
-ifeq ($(RUNS),)
-$(error $(SESSION): no session.json here or one level down; run a pipeline first (make demo))
-endif
-run_name = $(if $(filter $(SESSION),$(1)),$(notdir $(abspath $(SESSION))),$(notdir $(1)))
-# the last iteration whose field is complete (captured and triangulated)
-final_of = $(lastword $(sort $(filter $(dir $(wildcard $(1)/iter/*/tri.json)),$(dir $(wildcard $(1)/iter/*/capture.json)))))
-iters_of = $(sort $(filter $(dir $(wildcard $(1)/iter/*/tri.json)),$(dir $(wildcard $(1)/iter/*/capture.json))))
+include $(RF_ROOT)/pipelines/runs.mk
 map_name = $(basename $(notdir $(1)))
 MAP_NAMES := $(foreach m,$(MAPS),$(call map_name,$(m)))
 step = $(RF_ROOT)/pipelines/step $(1) $(patsubst $(1)/%,%,$@) --
 
-# One exposure per map for every PNG of it, from the first run's reference rendering: renders compare by eye.
-FIRST := $(firstword $(RUNS))
+# One exposure per map for every PNG of it, from the first run's reference rendering (FIRST): renders compare by eye.
 
 # --- per run ------------------------------------------------------------------------------------------------
 # $(1) run folder, $(2) name, $(3) final iteration folder (with /)

@@ -18,13 +18,7 @@ REFERENCE ?= 1
 MAPS ?= $(wildcard $(RF_ROOT)/tests/data/envmaps/*.exr)
 OUT := $(SESSION)/view
 
-RUNS := $(patsubst %/session.json,%,$(wildcard $(SESSION)/session.json $(SESSION)/*/session.json))
-ifeq ($(RUNS),)
-$(error $(SESSION): no session.json here or one level down; run a pipeline first (make demo))
-endif
-run_name = $(if $(filter $(SESSION),$(1)),$(notdir $(abspath $(SESSION))),$(notdir $(1)))
-final_of = $(lastword $(sort $(filter $(dir $(wildcard $(1)/iter/*/tri.json)),$(dir $(wildcard $(1)/iter/*/capture.json)))))
-FIRST := $(firstword $(RUNS))
+include $(RF_ROOT)/pipelines/runs.mk
 
 # NAME=TRI:IMAGES for view-export, paths absolute (view-export runs in the output folder's parent)
 FIELDS := $(foreach r,$(RUNS),$(call run_name,$(r))=$(abspath $(call final_of,$(r)))/tri.json:$(abspath $(r))/images \
