@@ -90,15 +90,22 @@ with open(sys.argv[3], "w") as f:
   [ "${a:0:16}" = "4172742d4e657400" ] && [ "${a:16:4}" = "0050" ] && [ "${a:28:4}" = "0300" ] && [ "${a:32:4}" = "0200" ]
 }
 
-@test "dmx-aim sacn: OLA's olad receives the universe (a real E1.31 receiver)" {
+@test "dmx-aim sacn / artnet: OLA's olad receives the universe (a real E1.31 and Art-Net receiver)" {
   [ "$(id -u)" -eq 0 ] || skip "needs root for a network namespace (unshare -n) with a TAP device"
   command -v olad >/dev/null && command -v setpriv >/dev/null || skip "OLA is not installed (scripts/install-deps installs ola)"
   id olad >/dev/null 2>&1 || skip "no user olad (Debian's ola package creates it)"
   unshare -n bash -c 'ip tuntap add dev t0 mode tap' 2>/dev/null || skip "this machine allows no network namespace with a TAP device"
-  got=$(unshare -n "$ROOT/tests/tools/olad-netns" dmx-aim --theta-deg 40 --phi-deg 30 --dmx sacn:10.77.0.1:1 --no-wait -o a.json)
-  # what olad holds in universe 1 is what dmx-aim sent: the whole universe of the rig state
-  jq -e -n --argjson got "$got" --slurpfile s rig-state.json '$got.dmx == $s[0].universe'
-  jq -e -n --argjson got "$got" --slurpfile a a.json '[$a[0].channels[] | .value] as $v | $got.dmx[($a[0].channels[0].channel - 1):($a[0].channels[0].channel - 1 + ($v | length))] == $v'
+  # OLA universe 1 is E1.31 universe 1 and Art-Net port-address 0:0:1
+  for proto in e131:sacn artnet:artnet; do
+    rm -f rig-state.json
+    got=$(unshare -n "$ROOT/tests/tools/olad-netns" "${proto%%:*}" \
+      dmx-aim --theta-deg 40 --phi-deg 30 --dmx "${proto#*:}:10.77.0.1:1" --no-wait -o a.json)
+    # what olad holds in universe 1 is what dmx-aim sent: the whole universe of the rig state
+    jq -e -n --argjson got "$got" --slurpfile s rig-state.json '$got.dmx == $s[0].universe'
+    jq -e -n --argjson got "$got" --slurpfile a a.json '[$a[0].channels[] | .value] as $v | $got.dmx[($a[0].channels[0].channel - 1):($a[0].channels[0].channel - 1 + ($v | length))] == $v'
+    # and the universe is not empty (the head's dimmer is open)
+    jq -e -n --argjson got "$got" '$got.dmx | add > 255'
+  done
 }
 
 @test "dmx-aim udmx / enttec: libusb sends exactly the expected transfers to emulated devices (umockdev)" {
