@@ -107,13 +107,13 @@ bench-viewer: deps
 bench-quick: deps
 	$(MAKE) --no-print-directory bench-run BENCH_MODE=quick
 
-DEMO_SESSION ?= demo-session
+# make demo [SESSION=dir] [CAMERA=...]: the demo's session (default demo-session); report and view read it too
+SESSION ?= demo-session
 demo: deps
 	$(MAKE) --no-print-directory all
-	$(MAKE) --no-print-directory -f pipelines/demo.mk SESSION=$(DEMO_SESSION) $(if $(CAMERA),CAMERA=$(CAMERA)) summary
+	$(MAKE) --no-print-directory -f pipelines/demo.mk SESSION=$(SESSION) $(if $(CAMERA),CAMERA=$(CAMERA)) summary
 
 # make report [SESSION=dir]: one HTML page with the plots and renders of a session (default: the demo's)
-SESSION ?= $(DEMO_SESSION)
 report: deps
 	$(MAKE) --no-print-directory all
 	$(MAKE) --no-print-directory -f pipelines/report.mk SESSION=$(SESSION)

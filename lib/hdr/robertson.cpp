@@ -162,6 +162,7 @@ void finish_curve(std::array<double, kCodes>& inv, const std::array<double, kCod
   inv[0] = 0, w[0] = 0;
   inv[kCodes - 1] = inv[kCodes - 2], w[kCodes - 1] = 0;
   make_monotone(inv, w);
+  for (double& v : inv) v = std::max(v, 0.0);  // an exposure is not negative (a smooth curve may dip below 0)
   inv[0] = 0;
   inv[kCodes - 1] = inv[kCodes - 2] + std::max(0.0, inv[kCodes - 2] - inv[kCodes - 3]);
   const double mid = inv[128];
@@ -171,7 +172,8 @@ void finish_curve(std::array<double, kCodes>& inv, const std::array<double, kCod
 
 }  // namespace
 
-Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets, int max_iterations, double tol) {
+Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets, int max_iterations, double tol,
+                                double smoothness) {
   Calibration cal;
   cal.response = linear_response();
   // Only pixels with a usable code somewhere (a positive denominator) carry a measurement. Pixels saturated or
@@ -224,6 +226,25 @@ Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets,
     }
     for (int m = 0; m < kCodes; ++m)
       if (count[c][m] > 0) C.row(m) /= count[c][m];
+    // The smoothness prior: each update's curve is the one nearest the update in the pixel counts' weights with
+    // `smoothness` x the squared second differences added (codes 1..254): g <- S M g, S = (N + s D2'D2)^-1 N.
+    if (smoothness > 0) {
+      constexpr int k = kCodes - 2;
+      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(k, k);
+      for (int j = 0; j + 2 < k; ++j) {
+        const int idx[3] = {j, j + 1, j + 2};
+        const double d[3] = {1, -2, 1};
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) A(idx[a], idx[b]) += smoothness * d[a] * d[b];
+      }
+      Eigen::MatrixXd Nm = Eigen::MatrixXd::Zero(k, k);
+      for (int j = 0; j < k; ++j) Nm(j, j) = count[c][j + 1];
+      A += Nm;
+      const Eigen::MatrixXd S = A.ldlt().solve(Nm);
+      const Eigen::MatrixXd inner = S * C.block(1, 0, k, kCodes);
+      C.setZero();
+      C.block(1, 0, k, kCodes) = inner;
+    }
     // The dominant eigenvector without a full eigensolver (0.1-0.3 s per channel at 256 x 256): its eigenvalue
     // from the power method (the Rayleigh quotient settles long before the vector does), then inverse iteration
     // just above it, which converges to its eigenvector in a few steps.
@@ -251,16 +272,20 @@ Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets,
   // 2. Robertson's own update, f^-1(m) = the mean of t_i x_j over the pixels with code m, is M g: iterate it (on
   //    the 256 x 256 matrix, not the pixels) with the curve kept finite, monotone and normalised, until it moves
   //    f^-1 by less than `tol` on every code that occurs: the convergence test.
-  for (int c = 0; c < 3; ++c) finish_curve(cal.response.inv[c], count[c]);
+  // With the prior every code 1..254 has a value (unseen ones from their neighbours): none is interpolated.
+  std::array<std::array<double, kCodes>, 3> filled = count;
+  for (auto& f : filled)
+    for (int z = 1; z < kCodes - 1; ++z) f[z] = std::max(f[z], 1e-6);
+  for (int c = 0; c < 3; ++c) finish_curve(cal.response.inv[c], smoothness > 0 ? filled[c] : count[c]);
   for (cal.iterations = 1; cal.iterations <= max_iterations; ++cal.iterations) {
     double change = 0;
     for (int c = 0; c < 3; ++c) {
       const Eigen::Map<const Eigen::VectorXd> g(cal.response.inv[c].data(), kCodes);
       const Eigen::VectorXd mg = update[c] * g;
       std::array<double, kCodes> next = cal.response.inv[c];
-      for (int z = 0; z < kCodes; ++z)
-        if (count[c][z] > 0) next[z] = mg(z);
-      finish_curve(next, count[c]);
+      for (int z = 1; z < kCodes - 1; ++z)
+        if (count[c][z] > 0 || smoothness > 0) next[z] = mg(z);
+      finish_curve(next, smoothness > 0 ? filled[c] : count[c]);
       for (int z = 1; z < kCodes - 1; ++z)
         if (count[c][z] > 0) change = std::max(change, std::abs(next[z] - cal.response.inv[c][z]));
       cal.response.inv[c] = next;

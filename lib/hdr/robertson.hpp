@@ -62,7 +62,8 @@ struct Calibration {
 // f^-1 by less than `tol` (relative to f^-1(128) = 1): the convergence test. Codes that never occur get no
 // estimate (OpenCV then returns NaN and runs all its iterations): they are interpolated between the codes that
 // do, and the curve is kept monotone (pool-adjacent-violators weighted by the pixel counts).
+constexpr double kDefaultSmoothness = 3e4;
 Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets, int max_iterations = 100,
-                                double tol = 1e-3);
+                                double tol = 1e-3, double smoothness = kDefaultSmoothness);
 
 }  // namespace rf

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   std::string response_path, out;
   bool calibrate = false;
   int max_iterations = 100;
-  double tolerance = 1e-3, scale = 1;
+  double tolerance = 1e-3, scale = 1, smoothness = rf::kDefaultSmoothness;
   tool.app.add_option("BRACKET", in, "bracket manifests (rf/bracket/1); one to merge, any number to --calibrate")
       ->required();
   tool.app.add_option("--response", response_path, "camera response (rf/response/1; default: a linear camera)");
@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000))->capture_default_str();
   tool.app.add_option("--tolerance", tolerance, "--calibrate: converged when an update changes the response by "
                                                 "less than this (f^-1(128) = 1)")->capture_default_str();
+  tool.app.add_option("--smoothness", smoothness, "--calibrate: weight of the response's squared second "
+                                                  "differences, in pixels (0: Robertson's update alone)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   tool.app.add_option("--scale", scale, "divide the merged image by this (the calibration's brightness factor)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   tool.app.add_option("-o,--output", out, "merged image (OpenEXR), or with --calibrate the response (- = stdout)")
@@ -84,7 +87,7 @@ int main(int argc, char** argv) {
     }
     if (calibrate) {
       const rf::Calibration cal = rf::with_file(in[0], [&] {
-        return rf::calibrate_robertson(frames, max_iterations, tolerance);
+        return rf::calibrate_robertson(frames, max_iterations, tolerance, smoothness);
       });
       rf::json doc = rf::response_to_json(cal, static_cast<int>(brackets.size()));
       doc["exposure_ratios_equal"] = rf::equal_ratios(all_exposures);
