@@ -32,6 +32,34 @@ load helpers
   jq -e '.max > 50' <<<"$(png-diff a/frame-3.png a/frame-0.png)"
 }
 
+@test "hdr-shoot: while the shortest frame saturates the bracket goes on, a quarter as long, and the highlight is measured" {
+  # light from behind, grazing: the bottle's rim is 14 x white at 20 ms, so 5 ms and 1.25 ms are added
+  rig-render --scene bottle --theta-deg 79.3 --phi-deg 181.1 --width 48 --height 48 -o truth.exr
+  run --separate-stderr hdr-shoot --camera sim:bottle --theta-deg 79.3 --phi-deg 181.1 --width 48 --height 48 --out-dir x
+  [ "$status" -eq 0 ]
+  [[ "$stderr" == "hdr-shoot: highlights saturate in the shortest exposure given: added 1/200, 1/800 s"* ]]
+  jq -e '[.frames[].exposure_s] == [0.02, 0.08, 0.2, 1, 0.005, 0.00125] and .frames[5].file == "x/frame-5.png"' x/bracket.json
+  [ "$(png-diff x/frame-5.png x/frame-5.png | jq .max)" -eq 0 ]
+  hdr-shoot --camera sim:bottle --theta-deg 79.3 --phi-deg 181.1 --width 48 --height 48 --out-dir y --min-exposure-ms 20
+  jq -e '.frames | length == 4' y/bracket.json
+  # the camera's true response (z / 128)^2.2: this is about the bracket, not the calibration
+  jq -n '{schema: "rf/response/1", inverse: [range(3) | [range(256) | pow(. / 128; 2.2)]], normalised_at: 128,
+          iterations: 0, converged: true}' > true-response.json
+  for b in x y; do
+    run --separate-stderr hdr-merge $b/bracket.json --response true-response.json -o $b.exr
+    [ "$status" -eq 0 ]
+    echo "$b: $stderr"
+  done
+  [[ "$stderr" == *"saturated in every frame"* ]]   # y: the highlight is clipped, and hdr-merge says so
+  # pixels above white at 20 ms (the truth over 1.25) against the well-exposed rest: one scale within 3% with the
+  # added frames, and each within 5% on average (measured 0.5%, 0.5%); clipped, they come out 14 x too dark
+  mid=$(exr-rel x.exr truth.exr 1e-3 1.25) hi=$(exr-rel x.exr truth.exr 1.25 1e9) hi_y=$(exr-rel y.exr truth.exr 1.25 1e9)
+  echo "mid $mid; highlight $hi; clipped $hi_y"
+  jq -e -n --argjson m "$mid" --argjson h "$hi" '$h.n >= 3 and (($h.scale / $m.scale - 1) | fabs) < 0.03 and $h.mean < 0.05'
+  mid_y=$(exr-rel y.exr truth.exr 1e-3 1.25)
+  jq -e -n --argjson m "$mid_y" --argjson h "$hi_y" '$h.scale / $m.scale < 0.5'
+}
+
 @test "hdr-shoot: the direction from a set, replay answers with the nearest recorded one, exec runs a renderer" {
   fixed-pattern -n 20 -o set.json
   hdr-shoot --set set.json --id 7 --out-dir s
@@ -47,7 +75,8 @@ load helpers
   close "$(jq .theta_rad r/bracket.json)" "$(jq --argjson i "$src" '.directions[] | select(.id == $i) | .theta_rad' dense/set.json)" 1e-12
   # exec: the command sees the light and the exposure, and writes the frame
   cp r/frame-1.png canned.png
-  hdr-shoot --camera "exec:echo \$RF_THETA_RAD \$RF_EXPOSURE_S >> log.txt && cp canned.png \$RF_OUT" --theta-deg 60 --out-dir e
+  hdr-shoot --camera "exec:echo \$RF_THETA_RAD \$RF_EXPOSURE_S >> log.txt && cp canned.png \$RF_OUT" --theta-deg 60 --out-dir e \
+    --min-exposure-ms 20
   [ "$(wc -l < log.txt)" -eq 4 ]
   [ "$(tail -1 log.txt)" = "1.0471975511965976 1" ]
   cmp e/frame-2.png canned.png

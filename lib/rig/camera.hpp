@@ -10,8 +10,8 @@
 namespace rf {
 
 struct CameraModel {
-  double gain = 40;          // X per unit radiance and second; X = 1 is white (the brightest highlights of the
-                             // virtual scenes, about 1.2, saturate above 20 ms)
+  double gain = 40;          // X per unit radiance and second; X = 1 is white (most highlights of the virtual
+                             // scenes saturate above 20 ms; the bottle's rim in grazing light, 18x, below 1.4 ms)
   double gamma = 2.2;        // response: code = 255 * X^(1 / gamma)
   double full_well = 20000;  // photo-electrons at X = 1: shot noise sigma = sqrt(X / full_well); 0: no noise
   double read_noise = 4;     // electrons

@@ -197,7 +197,7 @@ Shot gphoto_shoot(const std::string& camera, const ShotRequest& req) {
             "cannot capture");
     std::string name = path.name;
     const auto dot = name.find_last_of('.');
-    const std::string dest = req.out_dir + "/frame-" + std::to_string(k) + (dot == std::string::npos ? "" : name.substr(dot));
+    const std::string dest = req.out_dir + "/frame-" + std::to_string(req.first_frame + k) + (dot == std::string::npos ? "" : name.substr(dot));
     download(s, path.folder, path.name, dest);
     shot.frames.push_back({dest, t, label});
   }

@@ -30,14 +30,16 @@ bool flicker_safe(double t) {
 
 namespace {
 
-std::string frame_path(const ShotRequest& r, size_t k) { return r.out_dir + "/frame-" + std::to_string(k) + ".png"; }
+std::string frame_path(const ShotRequest& r, size_t k) {
+  return r.out_dir + "/frame-" + std::to_string(r.first_frame + k) + ".png";
+}
 
 Shot expose_all(const Image& radiance, const ShotRequest& req) {
   Shot s;
   s.lit_dir = req.dir;
   for (size_t k = 0; k < req.exposures_s.size(); ++k) {
     const std::string f = frame_path(req, k);
-    write_png(f, expose(radiance, req.exposures_s[k], req.camera, (static_cast<uint64_t>(req.id) << 16) + k));
+    write_png(f, expose(radiance, req.exposures_s[k], req.camera, (static_cast<uint64_t>(req.id) << 16) + req.first_frame + k));
     s.frames.push_back({f, req.exposures_s[k], exposure_label(req.exposures_s[k])});
   }
   return s;

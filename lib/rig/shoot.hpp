@@ -20,7 +20,8 @@ struct ShotRequest {
   Vec3 dir;
   std::string kernel = "narrow";
   std::vector<double> exposures_s;
-  std::string out_dir;  // frames: <out_dir>/frame-<k>.png
+  std::string out_dir;  // frames: <out_dir>/frame-<k>.png, k counting from first_frame
+  int first_frame = 0;
   int id = 0;           // the direction's id: with the camera's seed, the noise of its frames
   int width = 64, height = 64;
   CameraModel camera;
