@@ -142,7 +142,7 @@ load helpers
   [ "$status" -eq 0 ]
   [[ "$stderr" == *"the exposures step by one ratio: the response is only weakly determined"* ]]
   jq -e '.exposure_ratios_equal' r.json
-  hdr-shoot --theta-deg 30 --out-dir s --exposures-ms 1000,2000 --gain 400
+  hdr-shoot --theta-deg 30 --out-dir s --exposures-ms 1000,2000 --gain 400 --min-exposure-ms 1000
   run --separate-stderr hdr-merge s/bracket.json -o s.exr
   [ "$status" -eq 0 ]
   [[ "$stderr" =~ ^"hdr-merge: s/bracket.json: "[1-9][0-9]*" pixels saturated in every frame (the shortest exposure used), "[0-9]+" black in every frame" ]]

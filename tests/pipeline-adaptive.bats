@@ -126,3 +126,18 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   [ "$(ls r/two-level/wide-images | wc -l)" -eq "$(jq '.directions | length' r/two-level/wide.json)" ]
   jq -e '.kernel == "wide" and .frost' "r/two-level/wide-images-shots/$(jq '.directions[0].id' r/two-level/wide.json)/aim.json"
 }
+
+@test "demo.mk: adaptive against fixed at the same count, on one reference measured once, then the report" {
+  run make --no-print-directory -f "$ROOT/pipelines/demo.mk" SESSION=d CAMERA=sim N0=16 ITERATIONS=2 M=4 RES=16 REF_N=40
+  [ "$status" -eq 0 ]
+  # the fixed run starts from the adaptive run's reference: the same files, not captured again
+  for f in set.json capture.json images/7.exr; do cmp d/adaptive/ref/$f d/fixed/ref/$f; done
+  [ ! -e d/fixed/log/ref/capture.json.json ] && [ -e d/adaptive/log/ref/capture.json.json ]
+  # the summary's rows are the two evaluations, both at 24 images
+  for m in adaptive fixed; do
+    row=$(grep "^$m " <<<"$output")
+    [ "$(awk '{print $2}' <<<"$row")" -eq 24 ]
+    close "$(awk '{print $4}' <<<"$row")" "$(jq .relative_sse d/$m/eval/ref.json)" 1e-4
+  done
+  [ -s d/report/index.html ]
+}

@@ -65,7 +65,11 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   jq -e '.converged and .brackets == 8' h/response.json
   [ "$(ls h/shots | wc -l)" -eq 24 ] && [ "$(ls h/ref/images-shots | wc -l)" -eq 30 ]   # a bracket per direction
   jq -e '.camera == "hdr-sim:bottle" and (.images | length) == 24' h/iter/000/capture.json
-  jq -e '(.frames | length) == 4 and .frames[3].label == "1"' h/shots/5/bracket.json
+  # the exposures given, then (where highlights saturate at 20 ms) each added one a quarter of the one before
+  jq -e '([.frames[:4][].label] == ["1/50", "0.08", "1/5", "1"]) and
+         ([.frames[].exposure_s] | . as $f | [range(4; length)] | all(. as $k | $f[$k] == (if $k == 4 then 0.02 else $f[$k - 1] end) / 4))' \
+    h/shots/5/bracket.json
+  jq -s -e 'map(.frames | length) | (min == 4) and (max <= 8)' h/shots/*/bracket.json
   # a merged image against the direct render of its direction: the same up to one scale, the camera's noise
   # (about 1%) and a response from only 8 small brackets (4% off at code 64): measured 3.9% on average
   t=$(jq '.directions[] | select(.id == 5) | .theta_rad * 57.29577951308232' h/iter/000/set.json)
