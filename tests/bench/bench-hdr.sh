@@ -30,6 +30,19 @@ row "virtual rig, board 128x128, 4 fr" "ours calibrate" "$tc" "$(echo "scale=1; 
 row "" "OpenCV CalibrateRobertson" "$cvc" "" "merged vs known radiance: $e_cv"
 row "" "ours merge" "$tm" "$(echo "scale=1; $cvm / $tm" | bc)x" ""
 row "" "OpenCV MergeRobertson" "$cvm" "" ""
+# one 128x128 bracket of other scenes and lights: the error of each calibration + merge against the truth
+for c in "bottle 20 40" "figure 50 120" "diffuse-sphere 30 300" "board 60 10"; do
+  read -r sc th ph <<<"$c"
+  d=one-$sc-$th
+  "$B/hdr-shoot" --camera sim:$sc --theta-deg $th --phi-deg $ph --width 128 --height 128 --out-dir $d >/dev/null 2>&1
+  "$B/rig-render" --scene $sc --theta-deg $th --phi-deg $ph --width 128 --height 128 -o $d/truth.exr
+  "$B/hdr-merge" --calibrate $d/bracket.json -o $d/r.json 2>/dev/null
+  "$B/hdr-merge" $d/bracket.json --response $d/r.json -o $d/ours.exr 2>/dev/null
+  "$CV" $d/bracket.json $d/ours.exr $d/r.json 30 $d/cv.exr >/dev/null
+  eo=$("$ROOT/build/exr-rel" $d/ours.exr $d/truth.exr 1.2e-3 1.05 | jq -r '.mean * 1e4 | round / 100')
+  ec=$("$ROOT/build/exr-rel" $d/cv.exr $d/truth.exr 1.2e-3 1.05 | jq -r '.mean * 1e4 | round / 100')
+  printf "%-34s %-26s %10s %9s %s\n" "one bracket: $sc, light $th/$ph" "ours / OpenCV" "" "" "merged vs known radiance: mean $eo% / $ec%"
+done
 # the intended use: one calibration from many brackets (24: four scenes, six directions each), then every merge
 i=0
 for s in bottle board figure diffuse-sphere; do
