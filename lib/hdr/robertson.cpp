@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 
 #include "core/error.hpp"
 
@@ -224,26 +225,27 @@ Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets,
             if (coef[k] != 0) C(z[i], z[k]) += b[i].exposure_s * coef[k];
       }
     }
-    for (int m = 0; m < kCodes; ++m)
-      if (count[c][m] > 0) C.row(m) /= count[c][m];
     // The smoothness prior: each update's curve is the one nearest the update in the pixel counts' weights with
     // `smoothness` x the squared second differences added (codes 1..254): g <- S M g, S = (N + s D2'D2)^-1 N.
+    // M = N^-1 C, so S M = (N + s D2'D2)^-1 C: one solve with a pentadiagonal matrix.
     if (smoothness > 0) {
       constexpr int k = kCodes - 2;
-      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(k, k);
+      std::vector<Eigen::Triplet<double>> a;
+      for (int j = 0; j < k; ++j) a.emplace_back(j, j, count[c][j + 1]);
       for (int j = 0; j + 2 < k; ++j) {
-        const int idx[3] = {j, j + 1, j + 2};
         const double d[3] = {1, -2, 1};
-        for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b) A(idx[a], idx[b]) += smoothness * d[a] * d[b];
+        for (int p = 0; p < 3; ++p)
+          for (int q = 0; q < 3; ++q) a.emplace_back(j + p, j + q, smoothness * d[p] * d[q]);
       }
-      Eigen::MatrixXd Nm = Eigen::MatrixXd::Zero(k, k);
-      for (int j = 0; j < k; ++j) Nm(j, j) = count[c][j + 1];
-      A += Nm;
-      const Eigen::MatrixXd S = A.ldlt().solve(Nm);
-      const Eigen::MatrixXd inner = S * C.block(1, 0, k, kCodes);
+      Eigen::SparseMatrix<double> A(k, k);
+      A.setFromTriplets(a.begin(), a.end());
+      const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+      const Eigen::MatrixXd inner = ldlt.solve(C.block(1, 0, k, kCodes));
       C.setZero();
       C.block(1, 0, k, kCodes) = inner;
+    } else {
+      for (int m = 0; m < kCodes; ++m)
+        if (count[c][m] > 0) C.row(m) /= count[c][m];
     }
     // The dominant eigenvector without a full eigensolver (0.1-0.3 s per channel at 256 x 256): its eigenvalue
     // from the power method (the Rayleigh quotient settles long before the vector does), then inverse iteration

@@ -62,6 +62,10 @@ struct Calibration {
 // f^-1 by less than `tol` (relative to f^-1(128) = 1): the convergence test. Codes that never occur get no
 // estimate (OpenCV then returns NaN and runs all its iterations): they are interpolated between the codes that
 // do, and the curve is kept monotone (pool-adjacent-violators weighted by the pixel counts).
+// smoothness > 0: each update is replaced by the curve nearest it in the pixel counts' weights plus `smoothness`
+// times its squared second differences (codes 1..254); unseen codes then take their values from their neighbours.
+// A fixed prior, so its pull fades as the data grow; without it one small noisy bracket's fixed point fits the
+// noise code by code (1.9% off the true curve against 0.26%, robertson_test).
 constexpr double kDefaultSmoothness = 3e4;
 Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets, int max_iterations = 100,
                                 double tol = 1e-3, double smoothness = kDefaultSmoothness);
