@@ -3,7 +3,8 @@
 # (pfsinhdrgen | pfshdrcalibrate -c robertson | pfsoutexr) on the same frames; time beside error.
 #   1. a virtual-rig bracket of known radiance (the board, 128x128, noise on): the error of each against the truth
 #   2. the Memorial Church sequence (Debevec & Malik 1997), 4 frames 1 s ... 1/32 s, when it is there
-#      (../shared/data/hdr/memorial, or $MEMORIAL): the agreement with OpenCV, and the speed
+#      (../shared/data/hdr/memorial, or $MEMORIAL): the agreement with OpenCV, the speed, and a held-out check of
+#      the responses on the 12 frames not used (no ground truth there)
 # Compute times are medians with the frames decoded (OpenCV's are the same); "process" times are whole commands.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -79,3 +80,12 @@ row "" "OpenCV MergeRobertson" "$cvm" "" ""
 row "" "ours, both as processes" "$t_ours" "$(echo "scale=1; $t_pfs / $t_ours" | bc)x" "reading PNGs, writing the EXR"
 row "" "pfstools end to end" "$t_pfs" "" ""
 echo "responses at codes 16/32/64/192/240 (ours, OpenCV), f^-1(128) = 1: $(jq -c .response <<<"$cv")"
+# no ground truth there, so a held-out check: the 12 frames the calibration did not see, in adjacent pairs, must give
+# the same radiance where both expose well (mean |log ratio|; the film scans' registration and labels set a floor)
+grep -v '^#' "$M/exposures.txt" | jq -R -s --arg m "$M" '{schema: "rf/bracket/1", camera: "memorial",
+  frames: (split("\n") | map(select(length > 0) | split(" ") | {file: ($m + "/" + .[0]), exposure_s: (.[1] | tonumber)}))}' > mem-all.json
+"$B/hdr-merge" --calibrate mem.json --smoothness 0 -o mem-response-plain.json 2>/dev/null
+h=$("$ROOT/tests/tools/heldout-consistency" mem-all.json mem.json mem-response.json mem-response-plain.json opencv)
+printf "%-34s %-26s %10s %9s %s\n" "Memorial, held-out frame pairs" "ours" "" "" "mean |log ratio| $(jq '.["mem-response.json"].mean' <<<"$h"), p90 $(jq '.["mem-response.json"].p90' <<<"$h")"
+printf "%-34s %-26s %10s %9s %s\n" "" "ours, --smoothness 0" "" "" "mean |log ratio| $(jq '.["mem-response-plain.json"].mean' <<<"$h"), p90 $(jq '.["mem-response-plain.json"].p90' <<<"$h")"
+printf "%-34s %-26s %10s %9s %s\n" "" "OpenCV" "" "" "mean |log ratio| $(jq .opencv.mean <<<"$h"), p90 $(jq .opencv.p90 <<<"$h")"
