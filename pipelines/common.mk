@@ -23,6 +23,8 @@ KERNEL ?= narrow
 # left it, hdr-merge merges and divides the brightness out.
 CAMERA ?= sim
 EXPOSURES_MS ?= 20,80,200,1000
+# hdr-shoot goes on below the shortest exposure while highlights saturate, down to this
+MIN_EXPOSURE_MS ?= 0.25
 CAL_N ?= 12
 DMX ?= sim
 RIG ?= $(RF_ROOT)/tests/data/rig.json
@@ -47,12 +49,12 @@ RENDER_FLAGS = --scene $(SCENE) --kernel $(KERNEL) --width $(WIDTH) --height $(H
 ifeq ($(CAMERA),sim)
 capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) --record $(3)
 else ifeq ($(CAMERA),hdr-sim)
-capture = flock rig.lock $(RF_ROOT)/pipelines/capture-hdr $(BIN) $(SCENE) $(KERNEL) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) \
+capture = flock rig.lock $(RF_ROOT)/pipelines/capture-hdr $(BIN) $(SCENE) $(KERNEL) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(MIN_EXPOSURE_MS) \
   response.json $(1) $(2) $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json
 else ifeq ($(CAMERA),rig-sim)
-capture = flock rig.lock $(RF_ROOT)/pipelines/capture-rig $(BIN) $(SCENE) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(DMX) \
-  $(1) $(2) $(3)
+capture = flock rig.lock $(RF_ROOT)/pipelines/capture-rig $(BIN) $(SCENE) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(MIN_EXPOSURE_MS) \
+  $(DMX) $(1) $(2) $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
 else
 capture = flock rig.lock $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
@@ -106,14 +108,16 @@ $(SESSION)/rig/rig.json: $(RIG)
 $(SESSION)/calibration.json:
 	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) STEP_DEG=$(CAL_STEP_DEG)
 $(SESSION)/response.json: $(SESSION)/calibration/set.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
-	$(step) bash -c 'flock rig.lock $(RF_ROOT)/pipelines/capture-rig $(BIN) $(SCENE) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(DMX) \
+	$(step) bash -c 'flock rig.lock $(RF_ROOT)/pipelines/capture-rig $(BIN) $(SCENE) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) \
+	  $(MIN_EXPOSURE_MS) $(DMX) \
 	  calibration/set.json calibration/images calibration/capture.json no && \
 	  $(BIN)/hdr-merge --calibrate calibration/images-shots/*/bracket.json -o response.json'
 else
 $(SESSION)/response.json: $(SESSION)/calibration/set.json
 	$(step) bash -c 'for id in $$(jq -r ".directions[].id" calibration/set.json); do \
 	  $(BIN)/hdr-shoot --camera sim:$(SCENE) --set calibration/set.json --id $$id --width $(WIDTH) --height $(HEIGHT) \
-	    --exposures-ms $(EXPOSURES_MS) --out-dir calibration/shots/$$id 2>/dev/null; done && \
+	    --exposures-ms $(EXPOSURES_MS) --min-exposure-ms $(MIN_EXPOSURE_MS) --out-dir calibration/shots/$$id 2>/dev/null; \
+	  done && \
 	  $(BIN)/hdr-merge --calibrate calibration/shots/*/bracket.json -o response.json'
 endif
 

@@ -62,6 +62,7 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
 @test "fixed.mk CAMERA=hdr-sim: every image merged from a bracket with the session's recovered response" {
   run fixed SESSION=h N=24 CAMERA=hdr-sim CAL_N=8 REF_N=30 WIDTH=32 HEIGHT=32
   [ "$status" -eq 0 ]
+  [[ "$output" != *"pixels saturated in every frame"* ]]   # the brackets went on where they had to
   jq -e '.converged and .brackets == 8' h/response.json
   [ "$(ls h/shots | wc -l)" -eq 24 ] && [ "$(ls h/ref/images-shots | wc -l)" -eq 30 ]   # a bracket per direction
   jq -e '.camera == "hdr-sim:bottle" and (.images | length) == 24' h/iter/000/capture.json
@@ -78,6 +79,17 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   jq -e '.mean < 0.05' <<<"$(exr-rel h/images/5.exr direct.exr 1.2e-3 1.05)"
   run fixed SESSION=h N=24 CAMERA=hdr-sim CAL_N=8 REF_N=30 WIDTH=32 HEIGHT=32
   [[ "$output" == *"Nothing to be done"* ]]
+  # with no exposure below 20 ms allowed, the directions whose bracket went on above stay clipped, and the capture
+  # names them in one line (the same seeds: the same frames)
+  run --separate-stderr fixed SESSION=c N=24 CAMERA=hdr-sim CAL_N=8 REF_N=30 WIDTH=32 HEIGHT=32 MIN_EXPOSURE_MS=20
+  [ "$status" -eq 0 ]
+  want=$(for f in h/shots/*/bracket.json; do jq -r 'select(.frames | length > 4) | .id' "$f"; done | sort -n | tr '\n' ' ')
+  echo "extended: $want; stderr: $stderr"
+  [ -n "$want" ]
+  line=$(grep '^capture-hdr: .* of 24 images' <<<"$stderr")
+  [[ "$line" == "capture-hdr: $(wc -w <<<"$want") of 24 images have pixels saturated in every frame (ids "* ]]
+  got=$(sed 's/.*(ids \([0-9 ]*\).*/\1/' <<<"$line" | tr ' ' '\n' | sort -n | tr '\n' ' ')
+  [ "$got" = "$want" ]
 }
 
 @test "fixed.mk CAMERA=rig-sim: calibrated heads aimed over DMX, brackets, merged, the brightness divided out" {
