@@ -206,4 +206,13 @@ load helpers
   run --separate-stderr hdr-merge --calibrate lin.json -o r.json
   [ "$status" -eq 1 ]
   assert_one_line_error hdr-merge lin.json "need no response"
+  # a renderer's frame with a NaN or an infinite pixel is refused, naming the frame and the pixel; nothing written
+  for bad in nan inf; do
+    make-test-exr $bad.exr 20 20 $bad
+    jq -n --arg f $bad.exr '{schema: "rf/bracket/1", camera: "renderer", frames: [{file: $f, exposure_s: 1}]}' > $bad.json
+    run --separate-stderr hdr-merge $bad.json -o $bad-out.exr
+    [ "$status" -eq 1 ]
+    assert_one_line_error hdr-merge $bad.exr "pixel ("
+    [ ! -e $bad-out.exr ]
+  done
 }
