@@ -2,11 +2,13 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "hdr/bracket.hpp"
 #include "rig/kernel.hpp"
 #include "rig/replay.hpp"
 #include "rig/rig_setup.hpp"
@@ -117,6 +119,31 @@ Shot shoot(const std::string& camera, const ShotRequest& req) {
   }
   if (camera.rfind("exec:", 0) == 0) return shoot_exec(camera.substr(5), req);
   throw Error("", "--camera", "is \"" + camera + "\"; expected sim[:SCENE], replay:PATH, exec:CMD or gphoto2[:MODEL@PORT]");
+}
+
+Shot shoot_until_unclipped(const std::function<Shot(const ShotRequest&)>& take, const ShotRequest& req,
+                           double min_exposure_s, std::vector<std::string>* added) {
+  Shot shot = take(req);
+  auto shortest = [&] {
+    size_t k = 0;
+    for (size_t i = 1; i < shot.frames.size(); ++i)
+      if (shot.frames[i].exposure_s < shot.frames[k].exposure_s) k = i;
+    return shot.frames[k];
+  };
+  auto saturates = [](const std::string& file) {
+    const Image8 f = read_frame(file);
+    return std::find(f.rgb.begin(), f.rgb.end(), 255) != f.rgb.end();
+  };
+  for (ShotFrame s = shortest(); s.exposure_s / 4 >= min_exposure_s * (1 - 1e-9) && saturates(s.file); s = shortest()) {
+    ShotRequest more = req;
+    more.exposures_s = {s.exposure_s / 4};
+    more.first_frame = static_cast<int>(shot.frames.size());
+    const Shot extra = take(more);
+    shot.frames.insert(shot.frames.end(), extra.frames.begin(), extra.frames.end());
+    if (added) added->push_back(extra.frames.back().label);
+    if (!(extra.frames.back().exposure_s < s.exposure_s)) break;  // the camera offers nothing shorter
+  }
+  return shot;
 }
 
 }  // namespace rf

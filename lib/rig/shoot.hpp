@@ -5,6 +5,7 @@
 //                 RF_EXPOSURE_S and RF_OUT (the PNG to write) in its environment
 // (gphoto2: the real camera, in gphoto.hpp.)
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,11 @@ std::string exposure_label(double t_s);
 bool flicker_safe(double t_s);
 
 Shot shoot(const std::string& camera, const ShotRequest& req);
+
+// The bracket `take` gives for req, then, while its shortest frame still saturates somewhere (a code 255: a
+// highlight with no measurement, which a merge could only clip), one frame more a quarter as long, down to
+// min_exposure_s or until the camera offers nothing shorter. `added`: the labels of the frames added.
+Shot shoot_until_unclipped(const std::function<Shot(const ShotRequest&)>& take, const ShotRequest& req,
+                           double min_exposure_s, std::vector<std::string>* added);
 
 }  // namespace rf

@@ -2,6 +2,7 @@
 #include <gphoto2/gphoto2-result.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "rig/camera.hpp"
 #include "rig/gphoto.hpp"
@@ -82,6 +83,54 @@ TEST(Camera, ResponseNoiseAndSaturation) {
   double mean = 0;
   for (uint8_t v : a.rgb) mean += v / 30000.0;
   EXPECT_NEAR(mean, 255 * std::pow(0.1, 1 / 2.2), 0.3);  // 2.2% noise per pixel, 30000 pixels: 0.02 codes; 0.3 covers the curve's bend
+}
+
+// A camera whose frames are one pixel of X = radiance * t, saturating at 255 above X = 1, and whose shortest shutter
+// is `fastest_s` (shorter requests get that): what shoot_until_unclipped sees of a real one.
+struct OnePixelCamera {
+  double radiance, fastest_s;
+  std::string dir;
+  std::vector<double> asked;
+  Shot operator()(const ShotRequest& r) {
+    Shot s;
+    for (size_t k = 0; k < r.exposures_s.size(); ++k) {
+      asked.push_back(r.exposures_s[k]);
+      const double t = std::max(r.exposures_s[k], fastest_s);
+      Image8 f;
+      f.width = f.height = 1;
+      f.rgb.assign(3, static_cast<uint8_t>(std::min(255.0, std::round(255 * radiance * t))));
+      const std::string file = dir + "/frame-" + std::to_string(r.first_frame + k) + ".png";
+      write_png(file, f);
+      s.frames.push_back({file, t, exposure_label(t)});
+    }
+    return s;
+  }
+};
+
+TEST(Shoot, TheBracketGoesOnWhileTheShortestFrameSaturates) {
+  const std::string dir = ::testing::TempDir() + "/unclipped";
+  std::filesystem::create_directories(dir);
+  ShotRequest req;
+  req.exposures_s = {0.02, 0.08, 0.2, 1};
+  // X = 14 at 20 ms: 5 ms gives 3.5 (still 255), 1.25 ms gives 0.875 (code 223): two frames added
+  OnePixelCamera cam{700, 1e-4, dir, {}};
+  std::vector<std::string> added;
+  Shot s = shoot_until_unclipped(std::ref(cam), req, 0.25e-3, &added);
+  ASSERT_EQ(s.frames.size(), 6u);
+  EXPECT_DOUBLE_EQ(s.frames[4].exposure_s, 0.005);
+  EXPECT_DOUBLE_EQ(s.frames[5].exposure_s, 0.00125);
+  EXPECT_EQ(s.frames[5].file, dir + "/frame-5.png");
+  EXPECT_EQ(added, (std::vector<std::string>{"1/200", "1/800"}));
+  // nothing saturates: nothing added; the floor: 20 ms is the shortest allowed, nothing added either
+  cam = OnePixelCamera{10, 1e-4, dir, {}};
+  EXPECT_EQ(shoot_until_unclipped(std::ref(cam), req, 0.25e-3, nullptr).frames.size(), 4u);
+  cam = OnePixelCamera{700, 1e-4, dir, {}};
+  EXPECT_EQ(shoot_until_unclipped(std::ref(cam), req, 0.02, nullptr).frames.size(), 4u);
+  // a camera whose fastest shutter is 1/1000 s: it stops there instead of asking for ever shorter ones
+  cam = OnePixelCamera{1e6, 1e-3, dir, {}};
+  s = shoot_until_unclipped(std::ref(cam), req, 1e-6, nullptr);
+  EXPECT_DOUBLE_EQ(s.frames.back().exposure_s, 1e-3);
+  EXPECT_EQ(s.frames.size(), 8u);  // 5 ms, 1.25 ms, then 1 ms (asked 0.3125 ms), then 1 ms again: the end
 }
 
 }  // namespace

@@ -1,13 +1,11 @@
 // hdr-shoot: one bracket of exposures for the light the rig has set (paper section 5.1): the frames, then
 // bracket.json (rf/bracket/1), written last.
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
 #include "core/tool.hpp"
-#include "hdr/bracket.hpp"
 #include "rig/gphoto.hpp"
 #include "rig/shoot.hpp"
 #include "sphere/direction_set.hpp"
@@ -83,35 +81,16 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "hdr-shoot: --exposures-ms: %g ms is not a multiple of 20 ms: 50 Hz mains flicker may show\n", ms);
     }
     req.out_dir = out_dir;
-    auto take = [&](const rf::ShotRequest& r) {
+    std::vector<std::string> added;
+    const rf::Shot shot = rf::shoot_until_unclipped([&](const rf::ShotRequest& r) {
       return camera.rfind("gphoto2", 0) == 0 ? rf::gphoto_shoot(camera, r) : rf::shoot(camera, r);
-    };
-    rf::Shot shot = take(req);
-    // A highlight that saturates even in the shortest frame has no measurement (hdr-merge could only clip it):
-    // the bracket goes on, a quarter as long each time, until nothing saturates or the shortest allowed is reached.
-    auto shortest = [&] {
-      size_t k = 0;
-      for (size_t i = 1; i < shot.frames.size(); ++i)
-        if (shot.frames[i].exposure_s < shot.frames[k].exposure_s) k = i;
-      return shot.frames[k];
-    };
-    auto saturates = [](const std::string& file) {
-      const rf::Image8 f = rf::read_frame(file);
-      return std::find(f.rgb.begin(), f.rgb.end(), 255) != f.rgb.end();
-    };
-    std::string added;
-    for (rf::ShotFrame s = shortest(); s.exposure_s / 4 >= min_exposure_ms / 1000 * (1 - 1e-9) && saturates(s.file);
-         s = shortest()) {
-      rf::ShotRequest more = req;
-      more.exposures_s = {s.exposure_s / 4};
-      more.first_frame = static_cast<int>(shot.frames.size());
-      const rf::Shot extra = take(more);
-      shot.frames.insert(shot.frames.end(), extra.frames.begin(), extra.frames.end());
-      added += (added.empty() ? "" : ", ") + extra.frames.back().label;
-    }
-    if (!added.empty())
+    }, req, min_exposure_ms / 1000, &added);
+    if (!added.empty()) {
+      std::string list;
+      for (const auto& l : added) list += (list.empty() ? "" : ", ") + l;
       std::fprintf(stderr, "hdr-shoot: highlights saturate in the shortest exposure given: added %s s (below 20 ms mains "
-                           "flicker may show in them)\n", added.c_str());
+                           "flicker may show in them)\n", list.c_str());
+    }
     rf::json frames = rf::json::array();
     for (const auto& f : shot.frames) frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
     rf::json doc{{"schema", "rf/bracket/1"}, {"camera", camera}, {"id", req.id}, {"kernel", req.kernel},
