@@ -125,6 +125,10 @@ with open(sys.argv[3], "w") as f:
   for setup in 4000000001000000 4000010001000000 4000020001000000 4009020001000000; do
     printf 'USBDEVFS_REAPURBNDELAY 0 2 0 0 0 8 0 0 %s\n' "$setup" >> enttec.ioctl
   done
+  # Get Widget Parameters (label 3), and the widget's reply on endpoint 0x81 behind the FTDI's 2 status bytes:
+  # firmware 0x012c, break 9, mark-after-break 1, 40 frames/s
+  printf 'USBDEVFS_REAPURBNDELAY 0 3 2 0 0 7 7 0 7e0302000000e7\n' >> enttec.ioctl
+  printf ' USBDEVFS_REAPURBNDELAY 0 3 129 0 0 64 12 0 01607e0305002c01090128e7\n' >> enttec.ioctl
   printf 'USBDEVFS_REAPURBNDELAY 0 3 2 0 0 518 518 0 7e06010200%se7\n' "$u" >> enttec.ioctl
   run --separate-stderr umockdev-run --device "$ROOT/tests/data/usb/enttec.umockdev" --ioctl /dev/bus/usb/001/003=enttec.ioctl -- \
     dmx-aim --theta-deg 40 --phi-deg 30 --dmx enttec:EN123456 --no-wait -o e.json
@@ -132,11 +136,19 @@ with open(sys.argv[3], "w") as f:
   jq -e '.dmx == "enttec:EN123456"' e.json
   # a frame that differs from the expected one by its last byte is refused, and the rig state is left alone
   rm rig-state.json
-  sed 's/e7$/e6/' enttec.ioctl > wrong.ioctl
+  sed '$ s/e7$/e6/' enttec.ioctl > wrong.ioctl
   run --separate-stderr umockdev-run --device "$ROOT/tests/data/usb/enttec.umockdev" --ioctl /dev/bus/usb/001/003=wrong.ioctl -- \
     dmx-aim --theta-deg 40 --phi-deg 30 --dmx enttec --no-wait -o x.json
   [ "$status" -ne 0 ]
   [[ "$stderr" == *"dmx-aim: enttec: the frame did not go out: LIBUSB_ERROR_IO"* ]]
+  [ ! -e rig-state.json ] && [ ! -e x.json ]
+  # an FTDI cable under the Enttec name that never answers the widget query (an Open DMX USB: only the FTDI's
+  # status bytes come back): refused before anything goes on the DMX line
+  grep -v '^USBDEVFS_REAPURBNDELAY 0 3 2 0 0 518 ' enttec.ioctl | sed 's/^ USBDEVFS_REAPURBNDELAY 0 3 129 0 0 64 12 0 .*/ USBDEVFS_REAPURBNDELAY 0 3 129 0 0 64 2 0 0160/' > silent.ioctl
+  run --separate-stderr umockdev-run --device "$ROOT/tests/data/usb/enttec.umockdev" --ioctl /dev/bus/usb/001/003=silent.ioctl -- \
+    dmx-aim --theta-deg 40 --phi-deg 30 --dmx enttec --no-wait -o x.json
+  [ "$status" -ne 0 ]
+  [[ "$stderr" == *"dmx-aim: enttec: the device does not answer as a DMX USB Pro (no reply to Get Widget Parameters)"* ]]
   [ ! -e rig-state.json ] && [ ! -e x.json ]
   # no such device: one line that says what to check
   run --separate-stderr umockdev-run --device "$ROOT/tests/data/usb/udmx.umockdev" -- \

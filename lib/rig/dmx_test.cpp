@@ -1,4 +1,5 @@
 #include "rig/dmx.hpp"
+#include "rig/dmx_usb.hpp"
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,32 @@ TEST(Dmx, Targets) {
   EXPECT_EQ(parse_dmx_target("artnet:host").universe, 0);
   EXPECT_EQ(parse_dmx_target("sacn:host").universe, 1);
   EXPECT_THROW(parse_dmx_target("dmx512"), std::exception);
+}
+
+TEST(Dmx, EnttecWidgetReplyBehindTheFtdiStatusBytes) {
+  // The reply to Get Widget Parameters, split across two 64-byte USB packets, each led by the FTDI's 2 status
+  // bytes (0x31 0x60): the status bytes inside the message must go, or the length and the end byte are off.
+  std::vector<uint8_t> usb(64 + 9, 0);
+  usb[0] = 0x31, usb[1] = 0x60;
+  for (int i = 2; i < 58; ++i) usb[i] = 0x11;  // 56 bytes of something before the reply
+  const uint8_t reply[10] = {0x7E, 3, 5, 0, 0x2C, 0x01, 9, 1, 40, 0xE7};
+  for (int i = 0; i < 6; ++i) usb[58 + i] = reply[i];
+  usb[64] = 0x31, usb[65] = 0x60;
+  for (int i = 6; i < 10; ++i) usb[66 + i - 6] = reply[i];
+  usb.resize(70);
+  const std::vector<uint8_t> p = ftdi_payload(usb.data(), static_cast<int>(usb.size()));
+  ASSERT_EQ(p.size(), 56u + 10u);
+  const EnttecParams e = enttec_params(p);
+  ASSERT_TRUE(e.found);
+  EXPECT_EQ(e.firmware, 0x012C);
+  EXPECT_EQ(e.break_time, 9);
+  EXPECT_EQ(e.mab_time, 1);
+  EXPECT_EQ(e.rate_hz, 40);
+  // the raw bytes, status bytes left in, do not parse: the message is broken by them
+  EXPECT_FALSE(enttec_params(std::vector<uint8_t>(usb.begin(), usb.end())).found);
+  // incomplete: not found yet; another label: skipped
+  EXPECT_FALSE(enttec_params(std::vector<uint8_t>(p.begin(), p.end() - 1)).found);
+  EXPECT_FALSE(enttec_params({0x7E, 6, 5, 0, 1, 2, 3, 4, 5, 0xE7}).found);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <libusb-1.0/libusb.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -17,6 +19,27 @@ std::vector<uint8_t> enttec_packet(const Universe& u) {
   std::copy(u.begin(), u.end(), p.begin() + 5);
   p.back() = 0xE7;
   return p;
+}
+
+std::vector<uint8_t> ftdi_payload(const uint8_t* data, int length) {
+  std::vector<uint8_t> p;
+  for (int packet = 0; packet < length; packet += 64)
+    for (int i = packet + 2; i < std::min(length, packet + 64); ++i) p.push_back(data[i]);
+  return p;
+}
+
+EnttecParams enttec_params(const std::vector<uint8_t>& p) {
+  EnttecParams r;
+  for (size_t i = 0; i + 4 < p.size(); ++i) {
+    if (p[i] != 0x7E || p[i + 1] != 3) continue;
+    const size_t len = p[i + 2] | (p[i + 3] << 8);
+    if (len < 5 || i + 4 + len >= p.size()) return r;  // not all there yet
+    if (p[i + 4 + len] != 0xE7) continue;
+    const uint8_t* d = &p[i + 4];
+    r.found = true, r.firmware = d[0] | (d[1] << 8), r.break_time = d[2], r.mab_time = d[3], r.rate_hz = d[4];
+    return r;
+  }
+  return r;
 }
 
 namespace {
@@ -109,8 +132,26 @@ void send_enttec(const Universe& u, const std::string& serial) {
     rc = retry([&] { return libusb_control_transfer(usb.handle, out, req, val, 1, nullptr, 0, 1000); });
     if (rc < 0) usb.fail(rc, "the FTDI set-up was refused");
   }
-  std::vector<uint8_t> p = enttec_packet(u);
+  // Get Widget Parameters (no user configuration bytes), and its reply within half a second
+  std::vector<uint8_t> ask{0x7E, 3, 2, 0, 0, 0, 0xE7};
   int sent = 0;
+  rc = retry([&] { return libusb_bulk_transfer(usb.handle, 0x02, ask.data(), static_cast<int>(ask.size()), &sent, 1000); });
+  if (rc != 0) usb.fail(rc, "the widget query did not go out");
+  std::vector<uint8_t> reply;
+  EnttecParams params;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  while (!params.found && std::chrono::steady_clock::now() < until) {
+    uint8_t buf[64];
+    int got = 0;
+    if (libusb_bulk_transfer(usb.handle, 0x81, buf, sizeof buf, &got, 100) != 0 && got == 0) break;
+    const std::vector<uint8_t> data = ftdi_payload(buf, got);
+    reply.insert(reply.end(), data.begin(), data.end());
+    params = enttec_params(reply);
+  }
+  if (!params.found)
+    throw Error(usb.what, "", "the device does not answer as a DMX USB Pro (no reply to Get Widget Parameters): an Open DMX "
+                              "USB or another FTDI cable is not supported");
+  std::vector<uint8_t> p = enttec_packet(u);
   rc = retry([&] { return libusb_bulk_transfer(usb.handle, 0x02, p.data(), static_cast<int>(p.size()), &sent, 1000); });
   if (rc != 0 || sent != static_cast<int>(p.size())) usb.fail(rc != 0 ? rc : LIBUSB_ERROR_IO, "the frame did not go out");
   libusb_release_interface(usb.handle, 0);
