@@ -114,7 +114,7 @@ load helpers
   run --separate-stderr hdr-merge --calibrate b/*/bracket.json -o response.json
   [ "$status" -eq 0 ]
   [ -z "$stderr" ]
-  jq -e '.converged and .exposure_ratios_equal == false and (.inverse[1][128] == 1)' response.json
+  jq -e '.converged and .exposure_ratios_equal == false and (.inverse[1][128] == 1) and .smoothness == 30000' response.json
   # monotone in every channel, and the camera's own curve (z / 128)^2.2 within 3% over codes 32-250 (measured:
   # 2.6%, at the darker codes) and 5% over 16-31, where few pixels fall (measured: 4.4%)
   jq -e '[.inverse[] | . as $c | range(1; 256) | $c[.] >= $c[. - 1]] | all' response.json

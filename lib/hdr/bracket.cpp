@@ -54,7 +54,7 @@ json response_to_json(const Calibration& cal, int brackets) {
   json inv = json::array();
   for (const auto& ch : cal.response.inv) inv.push_back(std::vector<double>(ch.begin(), ch.end()));
   return {{"schema", "rf/response/1"}, {"inverse", inv}, {"normalised_at", 128}, {"iterations", cal.iterations},
-          {"converged", cal.converged}, {"change", cal.change}, {"codes_seen", cal.codes_seen}, {"brackets", brackets}};
+          {"converged", cal.converged}, {"change", cal.change}, {"smoothness", cal.smoothness}, {"codes_seen", cal.codes_seen}, {"brackets", brackets}};
 }
 
 Response read_response(const std::string& path) {

@@ -177,6 +177,7 @@ Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets,
                                 double smoothness) {
   Calibration cal;
   cal.response = linear_response();
+  cal.smoothness = smoothness;
   // Only pixels with a usable code somewhere (a positive denominator) carry a measurement. Pixels saturated or
   // black in every frame have no x in Robertson's estimator; the merge's fallback would feed codes 0 and 255 back
   // into the update as a loop of their own (its eigenvalue exceeds the response's), so they take no part here.
@@ -274,11 +275,13 @@ Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets,
   // 2. Robertson's own update, f^-1(m) = the mean of t_i x_j over the pixels with code m, is M g: iterate it (on
   //    the 256 x 256 matrix, not the pixels) with the curve kept finite, monotone and normalised, until it moves
   //    f^-1 by less than `tol` on every code that occurs: the convergence test.
-  // With the prior every code 1..254 has a value (unseen ones from their neighbours): none is interpolated.
-  std::array<std::array<double, kCodes>, 3> filled = count;
-  for (auto& f : filled)
-    for (int z = 1; z < kCodes - 1; ++z) f[z] = std::max(f[z], 1e-6);
-  for (int c = 0; c < 3; ++c) finish_curve(cal.response.inv[c], smoothness > 0 ? filled[c] : count[c]);
+  // With the prior every code 1..254 has a value (unseen ones from their neighbours): none is interpolated, and
+  // the unseen ones weigh next to nothing in the monotone fit.
+  std::array<std::array<double, kCodes>, 3> weight = count;
+  if (smoothness > 0)
+    for (auto& f : weight)
+      for (int z = 1; z < kCodes - 1; ++z) f[z] = std::max(f[z], 1e-6);
+  for (int c = 0; c < 3; ++c) finish_curve(cal.response.inv[c], weight[c]);
   for (cal.iterations = 1; cal.iterations <= max_iterations; ++cal.iterations) {
     double change = 0;
     for (int c = 0; c < 3; ++c) {
@@ -286,8 +289,8 @@ Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets,
       const Eigen::VectorXd mg = update[c] * g;
       std::array<double, kCodes> next = cal.response.inv[c];
       for (int z = 1; z < kCodes - 1; ++z)
-        if (count[c][z] > 0 || smoothness > 0) next[z] = mg(z);
-      finish_curve(next, smoothness > 0 ? filled[c] : count[c]);
+        if (weight[c][z] > 0) next[z] = mg(z);
+      finish_curve(next, weight[c]);
       for (int z = 1; z < kCodes - 1; ++z)
         if (count[c][z] > 0) change = std::max(change, std::abs(next[z] - cal.response.inv[c][z]));
       cal.response.inv[c] = next;

@@ -46,6 +46,14 @@ struct Synthetic {
   }
 };
 
+// The camera's own f^-1, z -> (z / 128)^2.2 (normalised at mid-grey like a recovered one).
+Response true_response() {
+  Response truth;
+  for (auto& ch : truth.inv)
+    for (int z = 0; z < kCodes; ++z) ch[z] = std::pow(z / 128.0, 2.2);
+  return truth;
+}
+
 // The mean relative error of the merge with `r` against the known radiance, over well-exposed samples (some frame
 // sees them at codes 20-235), after one scale (the response fixes radiance up to one: f^-1(128) = 1), and the
 // worst difference from the merge with the true response.
@@ -54,10 +62,7 @@ struct MergeError {
 };
 MergeError merge_error(const Synthetic& s, const Response& r) {
   const Image x = merge_robertson(s.bracket(), r, nullptr);
-  Response truth;
-  for (auto& ch : truth.inv)
-    for (int z = 0; z < kCodes; ++z) ch[z] = std::pow(z / 128.0, 2.2);
-  const Image xt = merge_robertson(s.bracket(), truth, nullptr);
+  const Image xt = merge_robertson(s.bracket(), true_response(), nullptr);
   std::vector<double> ratio, vs_truth;
   for (size_t k = 0; k < s.radiance.size(); ++k) {
     bool well = false;
@@ -110,10 +115,7 @@ TEST(Robertson, TheSmoothnessPriorTamesOneSmallNoisyBracket) {
     dev_p = std::max(dev_p, std::abs(plain.response.inv[1][z] / t - 1));
     dev_s = std::max(dev_s, std::abs(smooth.response.inv[1][z] / t - 1));
   }
-  Response truth;
-  for (auto& ch : truth.inv)
-    for (int z = 0; z < kCodes; ++z) ch[z] = std::pow(z / 128.0, 2.2);
-  const double floor = merge_error(s, truth).mean;  // the noise's own share: the merge with the true response
+  const double floor = merge_error(s, true_response()).mean;  // the noise's own share: the merge with the true response
   std::printf("      one noisy 64x48 bracket: merged radiance %.2e (update alone %.2e, true response %.2e); response off "
               "by %.2e at worst over codes 32-240 (update alone %.2e)\n", es.mean, ep.mean, floor, dev_s, dev_p);
   EXPECT_LT(dev_s, 0.01);      // measured 0.26%
