@@ -115,11 +115,11 @@ load helpers
   [ "$status" -eq 0 ]
   [ -z "$stderr" ]
   jq -e '.converged and .exposure_ratios_equal == false and (.inverse[1][128] == 1) and .smoothness == 30000' response.json
-  # monotone in every channel, and the camera's own curve (z / 128)^2.2 within 3% over codes 32-250 (measured:
-  # 2.6%, at the darker codes) and 5% over 16-31, where few pixels fall (measured: 4.4%)
+  # monotone in every channel, and the camera's own curve (z / 128)^2.2 within 1.5% over codes 32-250 (measured:
+  # 0.85%; 2.6% without the smoothness prior) and 2% over 16-31, where few pixels fall (measured: 0.97%; 4.4%)
   jq -e '[.inverse[] | . as $c | range(1; 256) | $c[.] >= $c[. - 1]] | all' response.json
-  jq -e '[.inverse[] | . as $c | range(32; 251) | ($c[.] / pow(. / 128; 2.2) - 1) | fabs] | max < 0.03' response.json
-  jq -e '[.inverse[] | . as $c | range(16; 32) | ($c[.] / pow(. / 128; 2.2) - 1) | fabs] | max < 0.05' response.json
+  jq -e '[.inverse[] | . as $c | range(32; 251) | ($c[.] / pow(. / 128; 2.2) - 1) | fabs] | max < 0.015' response.json
+  jq -e '[.inverse[] | . as $c | range(16; 32) | ($c[.] / pow(. / 128; 2.2) - 1) | fabs] | max < 0.02' response.json
   hdr-shoot --camera sim:bottle --theta-deg 40 --phi-deg 120 --id 99 --out-dir m --full-well 0 --width 48 --height 48
   run --separate-stderr hdr-merge m/bracket.json --response response.json -o merged.exr
   [ "$status" -eq 0 ]
