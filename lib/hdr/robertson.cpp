@@ -82,16 +82,23 @@ Image robertson_estimate(const std::vector<double>& t, int w, int h, const Sampl
   return out;
 }
 
-}  // namespace
-
-Image merge_robertson(const std::vector<Frame>& frames, const Response& r, MergeStats* stats) {
+// The frames' exposure times, once they are known to share one size (`image(f)` gives a frame's image).
+template <typename F, typename GetImage>
+std::vector<double> exposures_of(const std::vector<F>& frames, const GetImage& image) {
   if (frames.empty()) throw Error("", "frames", "a bracket needs at least one frame");
   std::vector<double> t;
   for (const auto& f : frames) {
-    if (f.codes->width != frames[0].codes->width || f.codes->height != frames[0].codes->height)
+    if (image(f)->width != image(frames[0])->width || image(f)->height != image(frames[0])->height)
       throw Error("", "frames", "the frames differ in size");
     t.push_back(f.exposure_s);
   }
+  return t;
+}
+
+}  // namespace
+
+Image merge_robertson(const std::vector<Frame>& frames, const Response& r, MergeStats* stats) {
+  const std::vector<double> t = exposures_of(frames, [](const Frame& f) { return f.codes; });
   return robertson_estimate(t, frames[0].codes->width, frames[0].codes->height,
                             [&](size_t i, size_t k, double* v, double* w, bool* clipped) {
                               const int z = frames[i].codes->rgb[k];
@@ -100,13 +107,7 @@ Image merge_robertson(const std::vector<Frame>& frames, const Response& r, Merge
 }
 
 Image merge_linear(const std::vector<LinearFrame>& frames, MergeStats* stats) {
-  if (frames.empty()) throw Error("", "frames", "a bracket needs at least one frame");
-  std::vector<double> t;
-  for (const auto& f : frames) {
-    if (f.values->width != frames[0].values->width || f.values->height != frames[0].values->height)
-      throw Error("", "frames", "the frames differ in size");
-    t.push_back(f.exposure_s);
-  }
+  const std::vector<double> t = exposures_of(frames, [](const LinearFrame& f) { return f.values; });
   return robertson_estimate(t, frames[0].values->width, frames[0].values->height,
                             [&](size_t i, size_t k, double* v, double* w, bool* clipped) {
                               *v = frames[i].values->rgb[k];

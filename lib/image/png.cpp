@@ -51,11 +51,21 @@ void write_png(const std::string& path, const Image8& img) {
   });
 }
 
-Image8 read_png(const std::string& path) {
+namespace {
+
+// A PNG opened for reading (its header read): the caller sets the format and finishes or frees it.
+png_image begin_png_read(const std::string& path) {
   png_image p{};
   p.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&p, path.c_str()))
     throw Error(path, "", std::string("not a readable PNG: ") + p.message);
+  return p;
+}
+
+}  // namespace
+
+Image8 read_png(const std::string& path) {
+  png_image p = begin_png_read(path);
   p.format = PNG_FORMAT_RGB;
   Image8 out;
   out.width = static_cast<int>(p.width), out.height = static_cast<int>(p.height);
@@ -68,20 +78,14 @@ Image8 read_png(const std::string& path) {
 }
 
 bool png_is_16bit(const std::string& path) {
-  png_image p{};
-  p.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&p, path.c_str()))
-    throw Error(path, "", std::string("not a readable PNG: ") + p.message);
+  png_image p = begin_png_read(path);
   const bool linear = (p.format & PNG_FORMAT_FLAG_LINEAR) != 0;
   png_image_free(&p);
   return linear;
 }
 
 Image read_png16_linear(const std::string& path) {
-  png_image p{};
-  p.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&p, path.c_str()))
-    throw Error(path, "", std::string("not a readable PNG: ") + p.message);
+  png_image p = begin_png_read(path);
   p.format = PNG_FORMAT_LINEAR_RGB;
   std::vector<uint16_t> buf(PNG_IMAGE_SIZE(p) / 2);
   if (!png_image_finish_read(&p, nullptr, buf.data(), 0, nullptr)) {
