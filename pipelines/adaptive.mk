@@ -1,18 +1,23 @@
 # Adaptive session (paper section 8): S_0 of N0 even directions, then ITERATIONS rounds of: capture S_j,
 # triangulate, refine-next -> S_j+1 (M new directions at the circumcentres of the worst triangles), until a stopping
 # rule holds (budget, no refinable triangle, error tolerance, plateau); then relight and evaluate the final field.
-#   make -f pipelines/adaptive.mk SESSION=dir [N0=256] [ITERATIONS=48] [M=16] [SCENE=bottle] [KERNEL=narrow] ...
+#   make -f pipelines/adaptive.mk SESSION=dir [N0=64] [ITERATIONS=60] [M=16] [SCENE=bottle] [KERNEL=narrow] ...
 # Each iteration is a set of real files; kill it anywhere and re-run: it resumes, captures nothing twice, and ends
 # byte-identical. Capture steps take the rig lock (rig.lock in the session); analysis may run under make -j.
 SESSION ?= session
-N0 ?= 256
-ITERATIONS ?= 48
+# The schedule, measured by make bench-adaptive: an even start of 64 and 16 per iteration reach 1024 images in 60
+# iterations (the paper started from 256; from 64 the error measure has room to place the images: the bottle at 1024
+# images, relit in 24 real lights, 0.0011 relative SSE from 64, 0.0014 from 128, 0.0027 from 256; README).
+N0 ?= 64
+ITERATIONS ?= 60
 M ?= 16
 MIN_RADIUS_DEG ?= 2
 TOLERANCE ?= 0.005
 BUDGET ?= 0
 PLATEAU ?= 0
 PATIENCE ?= 3
+# how refine-next ranks the triangles: loo-area2 | loo-area | loo (leave-one-out) | projection (the paper's Eq. 7)
+ERROR_MEASURE ?= loo-area2
 it = $(shell printf %03d $(1))
 ITERS := $(shell seq 0 $(ITERATIONS))
 LAST := $(call it,$(ITERATIONS))
@@ -20,7 +25,7 @@ FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
 PIPELINE := adaptive
-SESSION_VARS := N0 M MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG WIDTH HEIGHT BOX SCHEME \
+SESSION_VARS := N0 M ERROR_MEASURE MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG WIDTH HEIGHT BOX SCHEME \
   REF_N REF_SEED
 FIELD_TRI = $(FINAL_TRI)
 FIELD_CAPTURE = $(FINAL_CAPTURE)
@@ -41,12 +46,11 @@ $(SESSION)/iter/$(call it,$(1))/capture.json: $(SESSION)/iter/$(call it,$(1))/se
 $(SESSION)/iter/$(call it,$(1))/tri.json: $(SESSION)/iter/$(call it,$(1))/set.json
 	$$(step) $(BIN)/triangulate iter/$(call it,$(1))/set.json -o iter/$(call it,$(1))/tri.json
 
-$(SESSION)/iter/$(call it,$(2))/set.json: $(SESSION)/iter/$(call it,$(1))/tri.json $(SESSION)/iter/$(call it,$(1))/capture.json $(if $(filter 0,$(1)),,$(SESSION)/iter/$(call it,$(shell echo $$(($(1) - 1))))/errors.json)
+$(SESSION)/iter/$(call it,$(2))/set.json: $(SESSION)/iter/$(call it,$(1))/tri.json $(SESSION)/iter/$(call it,$(1))/capture.json
 	@mkdir -p $$(@D)
 	$(RF_ROOT)/pipelines/step $(SESSION) $$(call in_session,$$@) $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(call it,$(1))/set.json --tri iter/$(call it,$(1))/tri.json --images images \
-	  -m $(M) --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
+	  -m $(M) --error $(ERROR_MEASURE) --scheme $(SCHEME) --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(call it,$(shell echo $$(($(1) - 1))))/inner.json \
-	  --previous-errors iter/$(call it,$(shell echo $$(($(1) - 1))))/errors.json \
 	  --errors iter/$(call it,$(1))/errors.json --inner iter/$(call it,$(1))/inner.json -o iter/$(call it,$(2))/set.json
 
 $(SESSION)/iter/$(call it,$(1))/errors.json: $(SESSION)/iter/$(call it,$(2))/set.json

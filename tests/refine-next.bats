@@ -20,7 +20,7 @@ setup() {
 }
 
 @test "refine-next: m circumcentres of the worst triangles, with new ids, explained" {
-  refine-next set.json --tri tri.json -m 8 -o next.json --errors e.json --inner inner.json
+  refine-next set.json --tri tri.json -m 8 --error loo -o next.json --errors e.json --inner inner.json
   [ "$(jq '.directions | length' next.json)" -eq 72 ]
   jq -e '[.directions[] | select(.iteration == 1) | .id] == [range(64; 72)]' next.json
   jq -e '.iteration == 1 and (has("stopped") | not)' next.json
@@ -38,6 +38,35 @@ setup() {
   # the worst triangle comes first; ranks increase
   jq -e '[.inserted[].rank] | . == sort' e.json
   jq -e '.inserted[0].triangle_error == ([.triangles[].error] | max)' e.json
+}
+
+@test "refine-next: leave-one-out errors equal sse-eval of the set without the direction, at that direction" {
+  refine-next set.json --tri tri.json -m 8 -o next.json --errors e.json
+  jq -e '.error == "loo-area2"' e.json
+  # the field without id i, evaluated by sse-eval against the one reference direction i (its own image): the squared
+  # error of the interpolation's prediction, summed in double over the same pixels (tolerance 1e-6 relative:
+  # sse-eval rounds the predicted image to float, 6e-8 per pixel; measured 3e-8). Ids: on the boundary (the arc rule), and inside.
+  b=$(jq '.boundary[0]' tri.json)
+  for i in 0 17 "$b"; do
+    jq --argjson i "$i" '.directions |= map(select(.id != $i))' set.json > without.json
+    jq --argjson i "$i" '.directions |= map(select(.id == $i))' set.json > one.json
+    triangulate without.json -o without-tri.json
+    got=$(sse-eval without-tri.json --images images --reference one.json --reference-images images -q | jq .total_sse)
+    jq -e --argjson i "$i" --argjson g "$got" '(.directions[] | select(.id == $i) | .error) as $e
+      | ($e - $g | fabs) <= 1e-6 * $g and $g > 0' e.json
+    # and the directions that predicted it are the corners sse-eval used
+    jq -e --argjson i "$i" '.directions[] | select(.id == $i) | (.predicted_from | length) >= 2 and ((.lambda | add) - 1 | fabs) < 1e-12' e.json
+  done
+  # loo-area2 ranks triangles by the corners' sum times the squared solid angle (Van Oosterom and Strackee)
+  refine-next set.json --tri tri.json -m 8 --error loo -o n2.json --errors e-loo.json
+  jq -e --slurpfile l e-loo.json '(.vertices | map({(.id | tostring): .dir}) | add) as $d
+    | [.triangles[].ids | map($d[tostring])] as $t
+    | [range(0; $t | length) | $t[.] as [$a, $b, $c]
+       | ($a[0] * ($b[1] * $c[2] - $b[2] * $c[1]) - $a[1] * ($b[0] * $c[2] - $b[2] * $c[0]) + $a[2] * ($b[0] * $c[1] - $b[1] * $c[0])) as $num
+       | (1 + ($a[0] * $b[0] + $a[1] * $b[1] + $a[2] * $b[2]) + ($b[0] * $c[0] + $b[1] * $c[1] + $b[2] * $c[2]) + ($c[0] * $a[0] + $c[1] * $a[1] + $c[2] * $a[2])) as $den
+       | 2 * atan2($num; $den)] as $omega
+    | [range(0; $omega | length) | $l[0].triangles[.].error * $omega[.] * $omega[.]] as $want
+    | input.triangles as $got | [range(0; $got | length) | ($got[.].error - $want[.]) | fabs] | max < 1e-12 * ($want | max)' tri.json e.json
 }
 
 @test "refine-next: a second iteration reuses the inner products and gives the same bytes as without them" {
@@ -58,7 +87,8 @@ setup() {
   refine-next set.json --tri tri.json -m 16 --budget 70 -o b.json --errors eb.json
   [ "$(jq '.directions | length' b.json)" -eq 70 ]
   jq -e '.stopped | startswith("budget of 70 images")' b.json
-  refine-next set.json --tri tri.json --tolerance 10 -o t.json --errors et.json
+  # a leave-one-out error may exceed the corners' own energy (a dark image between bright ones): 1e6 is past any
+  refine-next set.json --tri tri.json --tolerance 1e6 -o t.json --errors et.json
   jq -e '(.directions | length) == 64 and (.stopped | startswith("no triangle left"))' t.json
   refine-next set.json --tri tri.json --min-radius-deg 60 -o r.json --errors er.json
   jq -e '.stopped | startswith("no triangle left")' r.json

@@ -30,5 +30,9 @@ Lambda lambda_at(const Locator& loc, const Vec3& d, Scheme scheme);
 // The same weights for a known triangle (for tests of the continuity across edges).
 Lambda lambda_in_triangle(const Triangulation& t, int tri, const Vec3& d, Scheme scheme);
 Lambda lambda_on_arc(const Triangulation& t, const Vec3& d);
+// The weights of d in the triangle (a, b, c) (counter-clockwise seen from outside), clamped and summing to 1.
+std::array<double, 3> weights_in_triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, Scheme scheme);
+// The arc rule for a boundary given as vertex indices into dirs, sorted by ascending phi (ties by id).
+Lambda lambda_on_arc(const std::vector<Vec3>& dirs, const std::vector<int>& boundary, const Vec3& d);
 
 }  // namespace rf

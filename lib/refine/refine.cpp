@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/tool.hpp"
+#include "refine/leave_one_out.hpp"
 #include "refine/projection.hpp"
 
 namespace rf {
@@ -23,6 +24,24 @@ InnerProducts inner_from_json(const json& doc, const json& config) {
   if (doc.value("images", json()) != config) return p;
   for (const auto& e : doc["pairs"]) p[{e[0].get<int>(), e[1].get<int>()}] = e[2].get<double>();
   return p;
+}
+
+ErrorMeasure parse_error_measure(const std::string& name) {
+  if (name == "projection") return ErrorMeasure::projection;
+  if (name == "loo") return ErrorMeasure::loo;
+  if (name == "loo-area") return ErrorMeasure::loo_area;
+  if (name == "loo-area2") return ErrorMeasure::loo_area2;
+  throw Error("", "error", "is \"" + name + "\"; expected projection, loo, loo-area or loo-area2");
+}
+
+std::string error_measure_name(ErrorMeasure m) {
+  switch (m) {
+    case ErrorMeasure::projection: return "projection";
+    case ErrorMeasure::loo: return "loo";
+    case ErrorMeasure::loo_area: return "loo-area";
+    case ErrorMeasure::loo_area2: return "loo-area2";
+  }
+  return "";
 }
 
 namespace {
@@ -43,10 +62,22 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   r.next = set;
   r.next.iteration = set.iteration + 1;
 
-  // 1. The inner products each direction needs: all pairs within {i} and its one-ring.
+  // 1. The inner products each direction needs: Eq. 7, all pairs within {i} and its one-ring; leave-one-out, the
+  // pairs within {i} and the (at most 3) directions that predict it.
+  const bool loo = opt.measure != ErrorMeasure::projection;
+  if (loo) {
+    r.predicted_by.resize(n);
+    for (int i = 0; i < n; ++i) r.predicted_by[i] = leave_one_out_lambda(tri, i, opt.scheme);
+  }
   std::set<std::pair<int, int>> needed;
   for (int i = 0; i < n; ++i) {
-    std::vector<int> s = tri.one_rings[i];
+    std::vector<int> s;
+    if (loo) {
+      for (int v : r.predicted_by[i].v)
+        if (v >= 0) s.push_back(v);
+    } else {
+      s = tri.one_rings[i];
+    }
     s.push_back(i);
     for (int a : s)
       for (int b : s) {
@@ -98,9 +129,16 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   }
   auto ip = [&](int a, int b) { return inner.at({std::min(tri.ids[a], tri.ids[b]), std::max(tri.ids[a], tri.ids[b])}); };
 
-  // 3. Projection error of every direction onto its one-ring (Eq. 7).
+  // 3. The error of every direction: leave-one-out, or the projection onto its one-ring (Eq. 7).
   r.error.resize(n), r.norm2.resize(n);
   for (int i = 0; i < n; ++i) {
+    if (loo) {
+      r.norm2[i] = ip(i, i);
+      r.error[i] = leave_one_out_error(r.predicted_by[i], i, ip);
+      r.total_error += r.error[i];
+      r.total_norm2 += r.norm2[i];
+      continue;
+    }
     const auto& ring = tri.one_rings[i];
     const int k = static_cast<int>(ring.size());
     Eigen::MatrixXd G(k, k);
@@ -114,14 +152,16 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     r.total_error += r.error[i];
     r.total_norm2 += r.norm2[i];
   }
-  // 4. Triangle error = the sum of its corners' errors (step 3).
+  // 4. Triangle error = the sum of its corners' errors (step 3), times its solid angle (or its square) when asked.
   const int nt = static_cast<int>(tri.tris.size());
   r.tri_error.resize(nt), r.tri_relative.resize(nt);
+  const int area_power = opt.measure == ErrorMeasure::loo_area ? 1 : opt.measure == ErrorMeasure::loo_area2 ? 2 : 0;
   for (int t = 0; t < nt; ++t) {
     double e = 0, s = 0;
     for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
-    r.tri_error[t] = e;
     r.tri_relative[t] = s > 0 ? e / s : 0;
+    const double omega = solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
+    r.tri_error[t] = e * std::pow(omega, area_power);
   }
 
   // 5. Stopping rules that need no insertion.

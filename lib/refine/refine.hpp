@@ -7,6 +7,7 @@
 
 #include "core/manifest.hpp"
 #include "field/field.hpp"
+#include "light/interpolation.hpp"
 #include "mesh/triangulation.hpp"
 #include "sphere/direction_set.hpp"
 
@@ -18,7 +19,19 @@ json inner_to_json(const InnerProducts& p, const json& image_config);
 // Reads a cache; an empty map if its image configuration (folder, region, box) is not `image_config`.
 InnerProducts inner_from_json(const json& doc, const json& image_config);
 
+// What a direction's error is (step 2 of section 8.2) and how a triangle's follows from its corners' (step 3).
+enum class ErrorMeasure {
+  projection,  // the paper's Eq. 7: residual after projection onto the span of the one-ring's images; sum of corners
+  loo,         // leave-one-out: the interpolation's own prediction from the others (refine/leave_one_out.hpp)
+  loo_area,    // leave-one-out, the corners' sum times the triangle's solid angle
+  loo_area2,   // leave-one-out, the corners' sum times the square of the triangle's solid angle
+};
+ErrorMeasure parse_error_measure(const std::string& name);  // projection, loo, loo-area, loo-area2
+std::string error_measure_name(ErrorMeasure m);
+
 struct RefineOptions {
+  ErrorMeasure measure = ErrorMeasure::loo_area2;
+  Scheme scheme = Scheme::solid_angle;       // the interpolation whose prediction leave-one-out measures
   int m = 16;                                // directions added per iteration
   double min_radius_rad = 2 * M_PI / 180;    // triangles with a smaller circumradius are not refined
   double tolerance = 0;                      // triangles whose error relative to their images' energy is below
@@ -42,8 +55,9 @@ struct Insertion {
 
 struct RefineResult {
   DirectionSet next;
-  std::vector<double> error, norm2;            // per direction of the set (projection error, <I_i, I_i>)
-  std::vector<double> tri_error, tri_relative;  // per triangle
+  std::vector<double> error, norm2;            // per direction of the set (its error, <I_i, I_i>)
+  std::vector<Lambda> predicted_by;             // leave-one-out: the weights that predicted each direction
+  std::vector<double> tri_error, tri_relative;  // per triangle: the ranking error; corners' error / corners' norm2
   std::vector<Insertion> inserted;
   std::vector<std::pair<std::array<int, 3>, std::string>> skipped;
   double total_error = 0, total_norm2 = 0;

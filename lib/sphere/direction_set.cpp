@@ -30,8 +30,8 @@ Vec3 parse_direction(const json& j, const std::string& field) {
   return dir_from_theta_phi(t, p);
 }
 
-DirectionSet read_set(const std::string& path) {
-  const json doc = read_manifest(path, "set");
+DirectionSet read_set(const std::string& path, json* doc_out) {
+  json doc = read_manifest(path, "set");
   return with_file(path, [&] {
     DirectionSet s;
     s.convention = doc["convention"].get<std::string>();
@@ -47,6 +47,7 @@ DirectionSet read_set(const std::string& path) {
       s.kernels.push_back(ds[i].value("kernel", ""));
       s.inserted.push_back(ds[i].value("iteration", 0));
     }
+    if (doc_out) *doc_out = std::move(doc);
     return s;
   });
 }

@@ -18,7 +18,8 @@ struct DirectionSet {
 };
 
 // Reads and validates an rf/set/1 manifest: ids unique, angles finite. Errors name the file and the field.
-DirectionSet read_set(const std::string& path);
+// `doc`: when given, receives the manifest as read.
+DirectionSet read_set(const std::string& path, json* doc = nullptr);
 json set_to_json(const DirectionSet& set);
 
 // A direction from {"theta_rad", "phi_rad"} or {"dir": [x, y, z]} (unit within 1e-6). `field` names it in errors.

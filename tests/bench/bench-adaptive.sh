@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# make bench-adaptive: the paper's Fig. 7 on the virtual rig. Adaptive (256 + 16 j, to 1024) against fixed
-# patterns (256, 384, 512, 768, 1025) on bottle, board and figure with the narrow kernel, against 2000 references
-# of the same scene; refine-next time beside the error; the Delaunay edge-angle percentiles of the final sets
-# (Fig. 15). CSV in build/bench/.
+# make bench-adaptive: the paper's Fig. 7 on the virtual rig, with honest statistics. On bottle, board and figure
+# (narrow kernel, RES x RES):
+#   fixed patterns of n = 256, 512, 1024 directions, one per pattern seed (SEEDS);
+#   adaptive sessions (pipelines/adaptive.mk with its defaults: N0, M, ERROR_MEASURE), one per start seed (SEEDS),
+#   run to 1024 images and evaluated at every iteration;
+# each field against REF_N reference directions of the same scene (point light, relative SSE, sse-eval), and relit in
+# 3 real environment maps x 8 rotations against the reference field relit in the same light (environment light:
+# geometric and arithmetic mean of the 24 relative SSEs). The reference shares no direction with any field (the
+# closest pair is printed). Then refine-next + triangulate per new image at the paper's resolution, 453x224.
+# Tables on stdout, CSV in build/bench/.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 B=$ROOT/bin
@@ -11,94 +17,132 @@ W=${BENCH_WORK:-$ROOT/build/bench/work}
 RES=${RES:-48}
 REF_N=${REF_N:-2000}
 SCENES=${SCENES:-bottle board figure}
+SEEDS=${SEEDS:-1 2 3}
+NS=${NS:-256 512 1024}
+MAPS="city studio sunset"
+ROTS="0 45 90 135 180 225 270 315"
+ENVMAPS=$ROOT/tests/data/envmaps
 mkdir -p "$OUT" "$W"
-now() { date +%s.%N; }
 CSV=$OUT/adaptive.csv
-echo "method,scene,n,total_sse,relative_sse,refine_s,capture_s" > "$CSV"
-printf "%-9s %-7s %5s %12s %10s %10s %10s\n" method scene n "total SSE" relative refine_s capture_s
+echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean" > "$CSV"
+
+# point: relative SSE against the references; env: "geometric arithmetic" means over the 24 lights
+evaluate() {  # scene tri images -> "point env_geo env_mean"
+  local R=$W/ref-$1-$RES T=$2 I=$3 X
+  X=$(mktemp -d "$W/eval.XXXXXX")
+  local p es="" e
+  e=$("$B/sse-eval" "$T" --images "$I" --reference "$R/set.json" --reference-images "$R/images" -q)
+  p=$(jq .relative_sse <<<"$e")
+  jq .closest_reference_deg <<<"$e" >> "$W/closest.txt"
+  for m in $MAPS; do for r in $ROTS; do
+    "$B/weights" "$T" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$X/w.json"
+    "$B/relight" "$X/w.json" --images "$I" -q -o "$X/r.exr"
+    es="$es $("$B/sse-eval" --render "$X/r.exr" --against "$R/env-$m-$r.exr" | jq .relative_sse)"
+  done; done
+  rm -rf "$X"
+  echo "$p $(tr ' ' '\n' <<<"$es" | awk 'NF { l += log($1); s += $1; n++ } END { printf "%.6g %.6g", exp(l / n), s / n }')"
+}
+stats() {  # values on stdin -> "mean min max"
+  awk '{ s += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%.4g %.4g %.4g", s / NR, lo, hi }'
+}
+
 for scene in $SCENES; do
   R=$W/ref-$scene-$RES
-  if [ ! -s "$R/capture.json" ]; then
-    mkdir -p "$R/images"
+  if [ ! -s "$R/done" ]; then
+    rm -rf "$R"; mkdir -p "$R/images"
     "$B/fixed-pattern" -n "$REF_N" --seed 1000 -o "$R/set.json"
-    "$B/rig-render" --scene $scene --set "$R/set.json" --out-dir "$R/images" --width $RES --height $RES -q --record "$R/capture.json"
+    "$B/rig-render" --scene "$scene" --set "$R/set.json" --out-dir "$R/images" --width "$RES" --height "$RES" -q
+    "$B/triangulate" "$R/set.json" -o "$R/tri.json"
+    for m in $MAPS; do for r in $ROTS; do
+      "$B/weights" "$R/tri.json" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$R/w.json"
+      "$B/relight" "$R/w.json" --images "$R/images" -q -o "$R/env-$m-$r.exr"
+    done; done
+    touch "$R/done"
   fi
-  evaluate() { "$B/sse-eval" "$1" --images "$2" --reference "$R/set.json" --reference-images "$R/images" -q; }
-  # fixed patterns
-  for n in 256 384 512 768 1025; do
-    S=$W/fixed-$scene-$RES-$n
-    rm -rf "$S"
-    mkdir -p "$S/images"
-    "$B/fixed-pattern" -n $n -o "$S/set.json"
-    t0=$(now)
-    "$B/rig-render" --scene $scene --set "$S/set.json" --out-dir "$S/images" --width $RES --height $RES -q
-    cs=$(echo "$(now) - $t0" | bc)
-    "$B/triangulate" "$S/set.json" -o "$S/tri.json"
-    e=$(evaluate "$S/tri.json" "$S/images")
-    printf "%-9s %-7s %5d %12.3f %10.5f %10s %10.2f\n" fixed $scene $n "$(jq .total_sse <<<"$e")" "$(jq .relative_sse <<<"$e")" - "$cs"
-    echo "fixed,$scene,$n,$(jq .total_sse <<<"$e"),$(jq .relative_sse <<<"$e"),,$cs" >> "$CSV"
+  : > "$W/closest.txt"
+  for seed in $SEEDS; do
+    for n in $NS; do
+      S=$W/fixed-$scene-$RES-$n-$seed
+      rm -rf "$S"; mkdir -p "$S/images"
+      "$B/fixed-pattern" -n "$n" --seed "$seed" -o "$S/set.json"
+      "$B/rig-render" --scene "$scene" --set "$S/set.json" --out-dir "$S/images" --width "$RES" --height "$RES" -q
+      "$B/triangulate" "$S/set.json" -o "$S/tri.json"
+      echo "fixed,$scene,$seed,$n,$(evaluate "$scene" "$S/tri.json" "$S/images" | tr ' ' ,)" >> "$CSV"
+    done
+    # adaptive: the pipeline's own schedule, to 1024 images; evaluated at each iteration (point light) and at NS (both)
+    A=$W/adaptive-$scene-$RES-$seed
+    rm -rf "$A"
+    n0=${N0:-$(awk '$1 == "N0" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
+    m=${M:-$(awk '$1 == "M" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
+    iters=$(( (1024 - n0) / m ))
+    make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" ITERATIONS=$iters \
+      TOLERANCE=0 WIDTH="$RES" HEIGHT="$RES" "$A/iter/$(printf %03d $iters)/capture.json" "$A/iter/$(printf %03d $iters)/tri.json" >/dev/null 2>&1
+    for j in $(seq 0 $iters); do
+      jj=$(printf %03d "$j")
+      [ -s "$A/iter/$jj/tri.json" ] || "$B/triangulate" "$A/iter/$jj/set.json" -o "$A/iter/$jj/tri.json"
+      n=$(jq '.directions | length' "$A/iter/$jj/set.json")
+      if grep -qw "$n" <<<"$NS"; then
+        echo "adaptive,$scene,$seed,$n,$(evaluate "$scene" "$A/iter/$jj/tri.json" "$A/images" | tr ' ' ,)" >> "$CSV"
+      else
+        p=$("$B/sse-eval" "$A/iter/$jj/tri.json" --images "$A/images" --reference "$R/set.json" --reference-images "$R/images" -q | jq .relative_sse)
+        echo "adaptive,$scene,$seed,$n,$p,," >> "$CSV"
+      fi
+    done
   done
-  # adaptive: 48 iterations of 16 from 256, the paper's settings (no tolerance: it runs to 1024)
-  A=$W/adaptive-$scene-$RES
-  rm -rf "$A"
-  # The pipeline runs the tools through timing wrappers: one line per refine-next and per capture, in order.
-  TB=$W/timed-bin; rm -rf "$TB"; mkdir -p "$TB"; : > "$W/times.log"
-  for t in "$B"/*; do ln -s "$t" "$TB/"; done
-  for t in refine-next rig-render; do
-    rm "$TB/$t"
-    printf '#!/usr/bin/env bash\nexec /usr/bin/time -a -o %q -f "%s %%e" %q "$@"\n' "$W/times.log" "$t" "$B/$t" > "$TB/$t"
-    chmod +x "$TB/$t"
+  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, the pipeline's error measure; seeds: $SEEDS; mean [min, max] over seeds"
+  echo "# the $REF_N references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction"
+  printf "%-5s | %-27s %-27s %-18s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
+    "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"
+  for n in $NS; do
+    row() { awk -F, -v me="$1" -v sc="$scene" -v n="$n" -v c="$2" '$1 == me && $2 == sc && $4 == n && $c != "" { print $c }' "$CSV"; }
+    read -r fp fplo fphi <<<"$(row fixed 5 | stats)"
+    read -r ap aplo aphi <<<"$(row adaptive 5 | stats)"
+    read -r fe felo fehi <<<"$(row fixed 6 | stats)"
+    read -r ae aelo aehi <<<"$(row adaptive 6 | stats)"
+    read -r fm _ _ <<<"$(row fixed 7 | stats)"
+    read -r am _ _ <<<"$(row adaptive 7 | stats)"
+    # the fewest adaptive images whose mean point-light error (over the seeds) is at most fixed n's mean
+    need=$(awk -F, -v sc="$scene" -v f="$fp" '$1 == "adaptive" && $2 == sc { s[$4] += $5; k[$4]++ }
+      END { best = ""; for (n in s) if (s[n] / k[n] <= f && (best == "" || n + 0 < best + 0)) best = n; print (best == "" ? "-" : best) }' "$CSV")
+    needr=$([ "$need" = - ] && echo "> 1024" || awk -v a="$need" -v n="$n" 'BEGIN { printf "%d = %.2f n", a, a / n }')
+    printf "%-5s | %-27s %-27s %-18s | %-27s %-27s %-7s | %-9s %-9s\n" "$n" "$fp [$fplo, $fphi]" "$ap [$aplo, $aphi]" "$needr" \
+      "$fe [$felo, $fehi]" "$ae [$aelo, $aehi]" "$(awk -v a="$ae" -v f="$fe" 'BEGIN { printf "%.2f", a / f }')" "$fm" "$am"
   done
-  t0=$(now)
-  make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" BIN="$TB" SCENE=$scene N0=256 ITERATIONS=48 M=16 \
-    TOLERANCE=0 WIDTH=$RES HEIGHT=$RES "$A/iter/048/capture.json" "$A/iter/048/tri.json" >/dev/null 2>&1
-  total_s=$(echo "$(now) - $t0" | bc)
-  for j in 0 8 16 32 48; do
-    jj=$(printf %03d $j)
-    n=$(jq '.directions | length' "$A/iter/$jj/set.json")
-    e=$(evaluate "$A/iter/$jj/tri.json" "$A/images")
-    # cumulative to S_j: j refine-next runs and j + 1 captures
-    rs=$(awk -v j=$j '$1 == "refine-next" && ++k <= j { s += $2 } END { printf "%.2f", s }' "$W/times.log")
-    cs=$(awk -v j=$j '$1 == "rig-render" && ++k <= j + 1 { s += $2 } END { printf "%.2f", s }' "$W/times.log")
-    printf "%-9s %-7s %5d %12.3f %10.5f %10s %10s\n" adaptive $scene $n "$(jq .total_sse <<<"$e")" "$(jq .relative_sse <<<"$e")" "$rs" "$cs"
-    echo "adaptive,$scene,$n,$(jq .total_sse <<<"$e"),$(jq .relative_sse <<<"$e"),$rs,$cs" >> "$CSV"
-  done
-  # refine-next alone, iteration 1 against iteration 47: the cost follows the new images (inner products reused)
-  for j in 1 47; do
-    jj=$(printf %03d $j); nx=$(printf %03d $((j + 1)))
-    t0=$(now)
-    (cd "$A" && "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images -m 16 --cache iter/$(printf %03d $((j - 1)))/inner.json \
-       --errors /tmp/rf-bench-e.json -o /tmp/rf-bench-s.json)
-    rs=$(echo "$(now) - $t0" | bc)
-    t0=$(now); "$B/triangulate" "$A/iter/$nx/set.json" -o /tmp/rf-bench-t.json; ts=$(echo "$(now) - $t0" | bc)
-    printf "  refine-next iteration %2d: %s s (%s pairs computed, %s reused, %s images read); + triangulate %s s: %.3f s per new image (paper: 1.9 s)\n" \
-      $j "$rs" "$(jq .pairs_computed /tmp/rf-bench-e.json)" "$(jq .pairs_reused /tmp/rf-bench-e.json)" "$(jq .images_read /tmp/rf-bench-e.json)" "$ts" \
-      "$(echo "($rs + $ts) / 16" | bc -l)"
-  done
-  echo "  whole adaptive session (48 iterations, capture included): $total_s s"
-  # Fixed, adaptive and two-level at equal stored images, relit in a real environment map, against the reference
-  # relit in the same map (sse-eval --render --against: the metric that compares fields of different kernels).
-  make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=$scene N0=256 ITERATIONS=48 M=16 \
-    TOLERANCE=0 WIDTH=$RES HEIGHT=$RES two-level "$A/renders/studio.exr" >/dev/null 2>&1
-  [ -s "$R/tri.json" ] || "$B/triangulate" "$R/set.json" -o "$R/tri.json"
-  "$B/weights" "$R/tri.json" --map "$ROOT/tests/data/envmaps/studio.exr" -o "$R/w.json" 2>/dev/null
-  "$B/relight" "$R/w.json" --images "$R/images" -q -o "$R/studio.exr"
-  F=$W/fixed-$scene-$RES-1025
-  "$B/weights" "$F/tri.json" --map "$ROOT/tests/data/envmaps/studio.exr" -o "$F/w.json" 2>/dev/null
-  "$B/relight" "$F/w.json" --images "$F/images" -q -o "$F/studio.exr"
-  p=$(jq .two_level.wide "$A/two-level/set.json")
-  for x in "fixed 1025:$F/studio.exr" "adaptive 1024:$A/renders/studio.exr" "two-level 1024 (p = $p re-recorded wide):$A/renders/studio-two-level.exr"; do
-    rel=$("$B/sse-eval" --render "${x#*:}" --against "$R/studio.exr")
-    printf "  in studio.exr: %-38s relative SSE against the reference rendering %.5f\n" "${x%%:*}" "$(jq .relative_sse <<<"$rel")"
-  done
-  # Fig. 15: Delaunay edge angles of the final sets, percentiles, with the narrow kernel's d10% = 2.5 and d50% = 4.286 deg
-  for T in "$A/iter/048/tri.json" "$W/fixed-$scene-$RES-1025/tri.json"; do
-    jq -r --arg name "$(basename "$(dirname "$(dirname "$T")")")/$(basename "$(dirname "$T")")" '
+  # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
+  for T in "$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" "$W/fixed-$scene-$RES-1024-${SEEDS%% *}/tri.json"; do
+    jq -r --arg name "$(basename "$(dirname "$(dirname "$T")")")" '
       (.vertices | map({(.id | tostring): .dir}) | add) as $d
       | [.triangles[].ids | [[.[0],.[1]], [.[1],.[2]], [.[2],.[0]]][] | sort] | unique
       | map([$d[.[0] | tostring], $d[.[1] | tostring]] | (.[0][0]*.[1][0] + .[0][1]*.[1][1] + .[0][2]*.[1][2]) | if . > 1 then 1 else . end | acos * 57.29577951308232)
-      | sort | . as $a | [10, 25, 50, 75, 90] | map($a[(length * 0 + ($a | length) * . / 100 | floor)] * 100 | round / 100)
-      | "  edge angles \($name): p10 \(.[0])° p25 \(.[1])° p50 \(.[2])° p75 \(.[3])° p90 \(.[4])° (narrow d10% 2.5°, d50% 4.286°)"' "$T"
+      | sort | . as $a | [10, 50, 90] | map($a[(($a | length) * . / 100 | floor)] * 100 | round / 100)
+      | "  edge angles \($name): p10 \(.[0])° p50 \(.[1])° p90 \(.[2])° (narrow kernel d10% 4.87°, d50% 8.18°)"' "$T"
   done
 done
+
+# Speed at the paper's resolution: one adaptive bottle session at 453x224, refine-next + triangulate timed at its first
+# and last iterations (wall and CPU), each run twice (A B A B) and the median of the two quoted.
+echo "# refine-next + triangulate at 453x224 (bottle), per new image; paper: 1.9 s per image for the analysis"
+A=$W/speed-453x224
+n0=${n0:-64} m=${m:-16}
+iters=$(( (1024 - n0) / m ))
+make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 WIDTH=453 HEIGHT=224 \
+  "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1
+first=""
+for round in 1 2; do
+  for j in 1 $((iters - 1)); do
+    jj=$(printf %03d $j); pj=$(printf %03d $((j - 1))); nx=$(printf %03d $((j + 1)))
+    T=$(mktemp -d "$W/speed.XXXXXX")
+    ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/r.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
+        -m "$m" --cache iter/$pj/inner.json --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" )
+    /usr/bin/time -f '%e %U %S' -o "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
+    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions | length)"' "$T/e.json")" >> "$W/speed.txt.$round"
+    rm -rf "$T"
+  done
+done
+for j in 1 $((iters - 1)); do
+  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; k++; pc = $8; pr = $9; ir = $10; n = $11 }
+    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall per new image; %d pairs computed, %d reused, %d images read; paper ratio %.0fx\n",
+          j, n, w / k, c / k, k, 1000 * w / k / m, pc, pr, ir, 1.9 / (w / k / m) }' "$W/speed.txt.1" "$W/speed.txt.2"
+done
+rm -f "$W/speed.txt.1" "$W/speed.txt.2"
 echo "CSV: $CSV"

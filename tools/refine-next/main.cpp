@@ -9,10 +9,11 @@
 #include "refine/refine.hpp"
 
 int main(int argc, char** argv) {
-  rf::Tool tool("refine-next", "One adaptive iteration: projection errors, the worst triangles, the next set.");
-  std::string set_path, tri_path, out, errors_path, inner_out, cache_path, previous_errors;
+  rf::Tool tool("refine-next", "One adaptive iteration: each direction's error, the worst triangles, the next set.");
+  std::string set_path, tri_path, out, errors_path, inner_out, cache_path;
   rf::RefineOptions opt;
   double min_radius_deg = 2;
+  std::string measure = rf::error_measure_name(opt.measure), scheme = rf::scheme_name(opt.scheme);
   std::vector<int> roi_v;
   tool.app.add_option("SET", set_path, "the current set S_j (rf/set/1)")->required();
   tool.app.add_option("--tri", tri_path, "its triangulation (rf/tri/1)")->required();
@@ -22,7 +23,6 @@ int main(int argc, char** argv) {
       ->required();
   tool.app.add_option("--inner", inner_out, "inner products of this iteration, for the next (rf/inner/1)");
   tool.app.add_option("--cache", cache_path, "inner products of the previous iteration (reused when present)");
-  tool.app.add_option("--previous-errors", previous_errors, "the previous iteration's errors (for the plateau rule)");
   tool.app.add_option("-m", opt.m, "directions added per iteration")->capture_default_str()->check(CLI::Range(1, 100000));
   tool.app.add_option("--min-radius-deg", min_radius_deg, "do not refine triangles with a smaller circumradius")
       ->capture_default_str();
@@ -32,13 +32,22 @@ int main(int argc, char** argv) {
   tool.app.add_option("--plateau", opt.plateau, "stop when the total error falls by less than this fraction ...")
       ->capture_default_str();
   tool.app.add_option("--patience", opt.patience, "... in this many iterations in a row")->capture_default_str();
+  tool.app.add_option("--error", measure,
+                      "direction error: loo (leave-one-out: the interpolation's own prediction from the others), "
+                      "loo-area / loo-area2 (a triangle's corners' sum times its solid angle / squared), projection "
+                      "(the paper's Eq. 7)")
+      ->capture_default_str()->check(CLI::IsMember({"loo", "loo-area", "loo-area2", "projection"}));
+  tool.app.add_option("--scheme", scheme, "the interpolation leave-one-out predicts with: solid-angle or planar")
+      ->capture_default_str()->check(CLI::IsMember({"solid-angle", "planar"}));
   tool.app.add_option("--roi", roi_v, "X,Y,W,H region analysed")->delimiter(',')->expected(4);
   tool.app.add_option("--box", opt.box, "average k x k boxes first")->capture_default_str()->check(CLI::Range(1, 64));
   return tool.run(argc, argv, [&] {
     opt.min_radius_rad = min_radius_deg * M_PI / 180;
+    opt.measure = rf::parse_error_measure(measure);
+    opt.scheme = rf::parse_scheme(scheme);
     if (roi_v.size() == 4) opt.roi = {roi_v[0], roi_v[1], roi_v[2], roi_v[3]};
-    const rf::json set_doc = rf::read_manifest(set_path, "set");
-    const rf::DirectionSet set = rf::read_set(set_path);
+    rf::json set_doc;
+    const rf::DirectionSet set = rf::read_set(set_path, &set_doc);
     std::vector<std::string> inputs{set_path, tri_path};
     if (set_doc.contains("stopped")) {  // the session has ended: the set carries on unchanged
       rf::json next = set_doc;
@@ -59,19 +68,27 @@ int main(int argc, char** argv) {
       cache = rf::inner_from_json(rf::read_manifest(cache_path, "inner"), config);
       inputs.push_back(cache_path);
     }
+    // The previous iteration's total error, for the plateau rule: recorded in this set by the refine-next that made it.
     double prev_total = -1;
     int prev_plateau = 0;
-    if (!previous_errors.empty() && rf::file_exists(previous_errors)) {
-      const rf::json pe = rf::read_manifest(previous_errors, "errors");
-      prev_total = pe["total_error"].get<double>();
-      prev_plateau = pe.value("plateau_count", 0);
-      inputs.push_back(previous_errors);
+    if (set_doc.contains("refinement")) {
+      prev_total = set_doc["refinement"]["total_error"].get<double>();
+      prev_plateau = set_doc["refinement"]["plateau_count"].get<int>();
     }
     const rf::RefineResult r = rf::with_file(set_path, [&] {
       return rf::refine(set, tri, opt, cache, inner, prev_total, prev_plateau);
     });
     rf::json dirs = rf::json::array(), tris = rf::json::array(), ins = rf::json::array(), skip = rf::json::array();
-    for (size_t i = 0; i < tri.ids.size(); ++i) dirs.push_back({{"id", tri.ids[i]}, {"error", r.error[i]}, {"norm2", r.norm2[i]}});
+    for (size_t i = 0; i < tri.ids.size(); ++i) {
+      rf::json d{{"id", tri.ids[i]}, {"error", r.error[i]}, {"norm2", r.norm2[i]}};
+      if (!r.predicted_by.empty()) {  // leave-one-out: the directions and weights that predicted this one
+        rf::json from = rf::json::array(), lambda = rf::json::array();
+        for (int c = 0; c < 3; ++c)
+          if (r.predicted_by[i].v[c] >= 0) from.push_back(tri.ids[r.predicted_by[i].v[c]]), lambda.push_back(r.predicted_by[i].w[c]);
+        d["predicted_from"] = from, d["lambda"] = lambda;
+      }
+      dirs.push_back(d);
+    }
     for (size_t t = 0; t < tri.tris.size(); ++t)
       tris.push_back({{"ids", {tri.ids[tri.tris[t][0]], tri.ids[tri.tris[t][1]], tri.ids[tri.tris[t][2]]}},
                       {"error", r.tri_error[t]}, {"relative", r.tri_relative[t]},
@@ -82,7 +99,8 @@ int main(int argc, char** argv) {
                      {"circumradius_rad", x.circumradius_rad}, {"rank", x.rank}, {"note", x.note}});
     for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});
     rf::json errors{{"schema", rf::schema_id("errors")}, {"set", set_path}, {"triangulation", tri_path},
-                    {"iteration", set.iteration}, {"directions", dirs}, {"triangles", tris}, {"inserted", ins},
+                    {"iteration", set.iteration}, {"error", rf::error_measure_name(opt.measure)},
+                    {"directions", dirs}, {"triangles", tris}, {"inserted", ins},
                     {"skipped", skip}, {"total_error", r.total_error}, {"total_norm2", r.total_norm2},
                     {"plateau_count", r.plateau_count}, {"stop", r.stop.empty() ? rf::json(nullptr) : rf::json(r.stop)},
                     {"pairs_computed", r.pairs_computed}, {"pairs_reused", r.pairs_reused},
@@ -91,6 +109,8 @@ int main(int argc, char** argv) {
     rf::write_manifest(errors_path, errors, "errors");
     if (!inner_out.empty()) rf::write_manifest(inner_out, rf::inner_to_json(inner, config), "inner");
     rf::json next = rf::set_to_json(r.next);
+    next["refinement"] = {{"error", rf::error_measure_name(opt.measure)}, {"total_error", r.total_error},
+                          {"plateau_count", r.plateau_count}};
     if (!r.stop.empty()) next["stopped"] = r.stop;
     next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     rf::write_manifest(out, next, "set");

@@ -115,6 +115,14 @@ int main(int argc, char** argv) {
     doc["scheme"] = scheme_s;
     doc["per_direction"] = per;
     doc["max_sse"] = mx;
+    // A reference image taken in one of the field's own directions is no held-out test of the interpolation.
+    double closest = M_PI;
+    for (const rf::Vec3& r : refs.dirs)
+      for (const rf::Vec3& d : t.dirs) closest = std::min(closest, rf::angle_between(r, d));
+    doc["closest_reference_deg"] = closest * 180 / M_PI;
+    if (closest < 1e-6)
+      std::fprintf(stderr, "sse-eval: %s: a reference direction is one of the field's own: its error is not held out\n",
+                   ref_set.c_str());
     doc["references"] = nref;
     finish(total, ss, static_cast<long>(first.width) * first.height);
     doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path, ref_set});
