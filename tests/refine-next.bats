@@ -69,6 +69,27 @@ setup() {
     | input.triangles as $got | [range(0; $got | length) | ($got[.].error - $want[.]) | fabs] | max < 1e-12 * ($want | max)' tri.json e.json
 }
 
+@test "refine-next --light: the new directions go where the target light is" {
+  # a latlong map lit only in columns 16-31 of 64: phi from 0 to 90 degrees (phi = 180 - 360 (x + 0.5) / 64)
+  make-test-exr quarter.exr 64 32 columns 16 32
+  inside() {  # every inserted direction within 20 degrees of the sector [a, b] (circumcentres of 15-degree triangles
+              # that straddle its edges lie outside it)
+    jq -e --argjson a "$2" --argjson b "$3" '[.inserted[].phi_rad * 57.29577951308232] | length == 8 and
+      all(. as $p | [0, 360, -360] | any(($p + .) >= $a - 20 and ($p + .) <= $b + 20))' "$1"
+  }
+  refine-next set.json --tri tri.json -m 8 --light quarter.exr -o lq.json --errors elq.json
+  inside elq.json 0 90
+  jq -e '.refinement.light.file == "quarter.exr"' lq.json
+  refine-next set.json --tri tri.json -m 8 --light quarter.exr --light-rotate-deg 180 -o lr.json --errors elr.json
+  inside elr.json 180 270
+  # without the light the same iteration does not keep to that sector (so the checks above can fail)
+  refine-next set.json --tri tri.json -m 8 -o ln.json --errors eln.json
+  if inside eln.json 0 90; then false; fi
+  run --separate-stderr refine-next set.json --tri tri.json --error loo --light quarter.exr -o x.json --errors ex.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *"give --error loo-area2"* ]]
+}
+
 @test "refine-next: a second iteration reuses the inner products and gives the same bytes as without them" {
   refine-next set.json --tri tri.json -m 8 -o s1.json --errors e0.json --inner i0.json
   rig-render --scene bottle --set s1.json --out-dir images --width 24 --height 24

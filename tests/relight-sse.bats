@@ -41,9 +41,12 @@ setup() {
 }
 
 @test "sse-eval: the field against itself is exact, against denser references it is not" {
-  run sse-eval tri.json --images images --reference set.json --reference-images images
+  run --separate-stderr sse-eval tri.json --images images --reference set.json --reference-images images
   [ "$status" -eq 0 ]
   close "$(echo "$output" | jq .total_sse)" 0 1e-20   # lambda = 1 at every captured direction
+  # ... and it says that such a reference is not held out
+  [[ "$stderr" == *"a reference direction is one of the field's own"* ]]
+  jq -e '.closest_reference_deg == 0' <<<"$output"
   fixed-pattern -n 100 --seed 9 -o ref.json
   mkdir refimg
   rig-render --scene figure --set ref.json --out-dir refimg --width 20 --height 20

@@ -77,6 +77,27 @@ void add_lambda(const Lambda& l, const Rgb& rad_times_omega, std::vector<Rgb>& d
 
 }  // namespace
 
+std::vector<double> light_per_triangle(const Locator& loc, const Image& map, const MapLight& how) {
+  if (how.projection == Projection::angular && map.width != map.height)
+    throw Error("", "map", "an angular map must be square, this one is " + std::to_string(map.width) + "x" +
+                               std::to_string(map.height));
+  std::vector<double> w(loc.triangulation().tris.size(), 0.0);
+  const double cr = std::cos(how.rotate_rad), sr = std::sin(how.rotate_rad);
+  for (int y = 0; y < map.height; ++y)
+    for (int x = 0; x < map.width; ++x) {
+      TexelPart parts[2];
+      const int np = texel_parts(map, how, x, y, parts);
+      const float* px = map.at(x, y);
+      for (int p = 0; p < np; ++p) {
+        const Vec3 d = rotate_about_z(parts[p].dir, cr, sr);
+        if (d.z() < 0) continue;
+        const int t = loc.find(d);
+        if (t >= 0) w[t] += how.scale * (static_cast<double>(px[0]) + px[1] + px[2]) / 3 * parts[p].solid_angle;
+      }
+    }
+  return w;
+}
+
 LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map, const MapLight& how) {
   if (how.projection == Projection::angular && map.width != map.height)
     throw Error("", "map", "an angular map must be square, this one is " + std::to_string(map.width) + "x" +

@@ -58,6 +58,8 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
                     const InnerProducts& cache, InnerProducts& inner, double previous_total, int previous_plateau) {
   const int n = static_cast<int>(tri.ids.size());
   if (tri.ids != set.ids) throw Error("", "triangulation", "is not the triangulation of this set (its ids differ)");
+  if (!opt.light.empty() && (opt.measure != ErrorMeasure::loo_area2 || opt.light.size() != tri.tris.size()))
+    throw Error("", "light", "a target light needs --error loo-area2 and one energy per triangle");
   RefineResult r;
   r.next = set;
   r.next.iteration = set.iteration + 1;
@@ -156,11 +158,18 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   const int nt = static_cast<int>(tri.tris.size());
   r.tri_error.resize(nt), r.tri_relative.resize(nt);
   const int area_power = opt.measure == ErrorMeasure::loo_area ? 1 : opt.measure == ErrorMeasure::loo_area2 ? 2 : 0;
+  // Relative error (for the tolerance): Eq. 7's residual is a part of its corners' own energy; a leave-one-out error
+  // is compared with the field's mean image energy, so that dark images (grazing light on a diffuse surface) with
+  // tiny absolute errors count as done.
+  const double mean_norm2 = n > 0 ? r.total_norm2 / n : 0;
   for (int t = 0; t < nt; ++t) {
     double e = 0, s = 0;
     for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
+    if (loo) s = 3 * mean_norm2;
     r.tri_relative[t] = s > 0 ? e / s : 0;
-    const double omega = solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
+    const double omega = !opt.light.empty()
+                             ? opt.light[t]
+                             : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
     r.tri_error[t] = e * std::pow(omega, area_power);
   }
 

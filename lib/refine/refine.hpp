@@ -32,6 +32,9 @@ std::string error_measure_name(ErrorMeasure m);
 struct RefineOptions {
   ErrorMeasure measure = ErrorMeasure::loo_area2;
   Scheme scheme = Scheme::solid_angle;       // the interpolation whose prediction leave-one-out measures
+  // The target light's energy over each triangle (light_per_triangle), when the user knows it: with loo-area2, the
+  // light's energy replaces the solid angle (a constant light of 1 gives loo-area2 itself). Empty: none.
+  std::vector<double> light;
   int m = 16;                                // directions added per iteration
   double min_radius_rad = 2 * M_PI / 180;    // triangles with a smaller circumradius are not refined
   double tolerance = 0;                      // triangles whose error relative to their images' energy is below

@@ -1,5 +1,5 @@
 // Test helper: writes small OpenEXR files with chosen content, including what the tools must reject.
-//   make-test-exr OUT W H const R G B | nan | inf | ramp
+//   make-test-exr OUT W H const R G B | nan | inf | ramp | columns X0 X1 (1 in columns X0 <= x < X1, black elsewhere)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,7 +10,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr, "usage: make-test-exr OUT W H const R G B | nan | inf | ramp\n");
+    std::fprintf(stderr, "usage: make-test-exr OUT W H const R G B | nan | inf | ramp | columns X0 X1\n");
     return 2;
   }
   rf::Image img;
@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
     img.at(img.width / 2, img.height / 3)[0] = std::numeric_limits<float>::quiet_NaN();
   else if (mode == "inf")
     img.at(1, 1)[2] = std::numeric_limits<float>::infinity();
+  else if (mode == "columns" && argc == 7)
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        for (int c = 0; c < 3; ++c) img.at(x, y)[c] = x >= std::atoi(argv[5]) && x < std::atoi(argv[6]) ? 1.f : 0.f;
   else if (mode == "ramp")
     for (int y = 0; y < img.height; ++y)
       for (int x = 0; x < img.width; ++x) img.at(x, y)[0] = static_cast<float>(x + y * img.width);

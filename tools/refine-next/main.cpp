@@ -5,6 +5,8 @@
 #include "core/files.hpp"
 #include "core/manifest.hpp"
 #include "core/tool.hpp"
+#include "light/target.hpp"
+#include "mesh/locate.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "refine/refine.hpp"
 
@@ -14,6 +16,8 @@ int main(int argc, char** argv) {
   rf::RefineOptions opt;
   double min_radius_deg = 2;
   std::string measure = rf::error_measure_name(opt.measure), scheme = rf::scheme_name(opt.scheme);
+  std::string light_path, light_proj = "latlong";
+  double light_rotate_deg = 0;
   std::vector<int> roi_v;
   tool.app.add_option("SET", set_path, "the current set S_j (rf/set/1)")->required();
   tool.app.add_option("--tri", tri_path, "its triangulation (rf/tri/1)")->required();
@@ -39,6 +43,13 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::IsMember({"loo", "loo-area", "loo-area2", "projection"}));
   tool.app.add_option("--scheme", scheme, "the interpolation leave-one-out predicts with: solid-angle or planar")
       ->capture_default_str()->check(CLI::IsMember({"solid-angle", "planar"}));
+  tool.app.add_option("--light", light_path,
+                      "the environment map the field will be relit in, when known (OpenEXR): with loo-area2, a "
+                      "triangle's corners' sum times the square of the light's energy over it");
+  tool.app.add_option("--light-projection", light_proj, "its projection: latlong, angular, fisheye")
+      ->capture_default_str()->check(CLI::IsMember({"latlong", "angular", "fisheye"}));
+  tool.app.add_option("--light-rotate-deg", light_rotate_deg, "the light turned about the vertical axis")
+      ->capture_default_str()->check(CLI::Range(-1e6, 1e6));
   tool.app.add_option("--roi", roi_v, "X,Y,W,H region analysed")->delimiter(',')->expected(4);
   tool.app.add_option("--box", opt.box, "average k x k boxes first")->capture_default_str()->check(CLI::Range(1, 64));
   return tool.run(argc, argv, [&] {
@@ -62,6 +73,18 @@ int main(int argc, char** argv) {
       return;
     }
     const rf::Triangulation tri = rf::read_tri(tri_path);
+    if (!light_path.empty()) {
+      if (opt.measure != rf::ErrorMeasure::loo_area2)
+        throw rf::Error(light_path, "", "a target light weights loo-area2; give --error loo-area2");
+      const rf::Image map = rf::read_exr(light_path);
+      rf::check_finite(map, light_path);
+      rf::MapLight how;
+      how.projection = rf::parse_projection(light_proj);
+      how.rotate_rad = light_rotate_deg * M_PI / 180;
+      const rf::Locator loc(tri);
+      opt.light = rf::with_file(light_path, [&] { return rf::light_per_triangle(loc, map, how); });
+      inputs.push_back(light_path);
+    }
     const rf::json config{{"folder", opt.images}, {"roi", {opt.roi.x, opt.roi.y, opt.roi.w, opt.roi.h}}, {"box", opt.box}};
     rf::InnerProducts cache, inner;
     if (!cache_path.empty() && rf::file_exists(cache_path)) {
@@ -111,6 +134,9 @@ int main(int argc, char** argv) {
     rf::json next = rf::set_to_json(r.next);
     next["refinement"] = {{"error", rf::error_measure_name(opt.measure)}, {"total_error", r.total_error},
                           {"plateau_count", r.plateau_count}};
+    if (!light_path.empty())
+      next["refinement"]["light"] = {{"file", light_path}, {"projection", light_proj},
+                                     {"rotate_rad", light_rotate_deg * M_PI / 180}};
     if (!r.stop.empty()) next["stopped"] = r.stop;
     next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     rf::write_manifest(out, next, "set");
