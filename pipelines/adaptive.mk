@@ -18,6 +18,10 @@ PLATEAU ?= 0
 PATIENCE ?= 3
 # how refine-next ranks the triangles: loo-area2 | loo-area | loo (leave-one-out) | projection (the paper's Eq. 7)
 ERROR_MEASURE ?= loo-area2
+# LIGHT_AWARE=1: refine for the target light (MAP turned by ROTATE_DEG): loo-area2 with the light's energy over each
+# triangle in place of its solid angle (refine-next --light)
+LIGHT_AWARE ?= 0
+refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(abspath $(MAP)) --light-rotate-deg $(ROTATE_DEG))
 it = $(shell printf %03d $(1))
 ITERS := $(shell seq 0 $(ITERATIONS))
 LAST := $(call it,$(ITERATIONS))
@@ -25,7 +29,7 @@ FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
 PIPELINE := adaptive
-SESSION_VARS := N0 M ERROR_MEASURE MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG WIDTH HEIGHT BOX SCHEME \
+SESSION_VARS := N0 M ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG WIDTH HEIGHT BOX SCHEME \
   REF_N REF_SEED
 FIELD_TRI = $(FINAL_TRI)
 FIELD_CAPTURE = $(FINAL_CAPTURE)
@@ -49,7 +53,7 @@ $(SESSION)/iter/$(call it,$(1))/tri.json: $(SESSION)/iter/$(call it,$(1))/set.js
 $(SESSION)/iter/$(call it,$(2))/set.json: $(SESSION)/iter/$(call it,$(1))/tri.json $(SESSION)/iter/$(call it,$(1))/capture.json
 	@mkdir -p $$(@D)
 	$(RF_ROOT)/pipelines/step $(SESSION) $$(call in_session,$$@) $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(call it,$(1))/set.json --tri iter/$(call it,$(1))/tri.json --images images \
-	  -m $(M) --error $(ERROR_MEASURE) --scheme $(SCHEME) --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
+	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) --scheme $(SCHEME) --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(call it,$(shell echo $$(($(1) - 1))))/inner.json \
 	  --errors iter/$(call it,$(1))/errors.json --inner iter/$(call it,$(1))/inner.json -o iter/$(call it,$(2))/set.json
 

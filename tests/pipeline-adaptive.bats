@@ -61,6 +61,17 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   [ $((nd - 256)) -lt $(((nb - 256) / 3)) ]  # fewer than a third of the bottle's additions
 }
 
+@test "adaptive.mk LIGHT_AWARE=1: the iterations refine where the target light is" {
+  # lit only in columns 16-31 of 64: phi from 0 to 90 degrees (latlong, phi = 180 - 360 (x + 0.5) / 64)
+  make-test-exr quarter.exr 64 32 columns 16 32
+  adaptive SESSION=l N0=48 ITERATIONS=2 M=8 TOLERANCE=0 MAP="$PWD/quarter.exr" LIGHT_AWARE=1 >/dev/null 2>&1
+  jq -e '.parameters.LIGHT_AWARE == "1"' l/session.json
+  jq -e '.refinement.light.file | endswith("quarter.exr")' l/iter/002/set.json
+  # every inserted direction within 20 degrees of the lit sector (circumcentres of triangles across its edges)
+  jq -e '[.directions[] | select(.iteration > 0) | .phi_rad * 57.29577951308232] | length == 16 and
+    all(. as $p | [0, 360, -360] | any(($p + .) >= -20 and ($p + .) <= 110))' l/iter/002/set.json
+}
+
 @test "adaptive.mk two-level: sparse S_0 directions recorded wide, scaled to their narrow neighbourhood" {
   adaptive SESSION=t N0=48 ITERATIONS=3 M=8 TOLERANCE=0 two-level >/dev/null 2>&1
   n=$(jq '.directions | length' t/two-level/wide.json)
