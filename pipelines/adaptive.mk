@@ -53,7 +53,7 @@ $(SESSION)/iter/$(call it,$(1))/tri.json: $(SESSION)/iter/$(call it,$(1))/set.js
 $(SESSION)/iter/$(call it,$(2))/set.json: $(SESSION)/iter/$(call it,$(1))/tri.json $(SESSION)/iter/$(call it,$(1))/capture.json
 	@mkdir -p $$(@D)
 	$(RF_ROOT)/pipelines/step $(SESSION) $$(call in_session,$$@) $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(call it,$(1))/set.json --tri iter/$(call it,$(1))/tri.json --images images \
-	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) --scheme $(SCHEME) --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
+	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) --scheme $(SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(call it,$(shell echo $$(($(1) - 1))))/inner.json \
 	  --errors iter/$(call it,$(1))/errors.json --inner iter/$(call it,$(1))/inner.json -o iter/$(call it,$(2))/set.json
 

@@ -41,14 +41,14 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
     after=$(find k/images -name '*.exr' -printf '%f %T@\n' | sort)
     # images captured before the kill were not captured again
     [ -z "$(comm -23 <(echo "$before") <(echo "$after"))" ]
-    diff -r --exclude='.*.tmp.*' --exclude=rig.lock --exclude=log k ref
+    diff -r --exclude='.*.tmp.*' --exclude=rig.lock --exclude=log --exclude=cache k ref
   done
 }
 
 @test "adaptive.mk: make -j2 gives the same session" {
   adaptive SESSION=a N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
   adaptive -j2 SESSION=b N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
-  diff -r --exclude=rig.lock --exclude=log a b
+  diff -r --exclude=rig.lock --exclude=log --exclude=cache a b
 }
 
 @test "adaptive.mk: models only what the scene needs: the diffuse sphere stops far earlier than the bottle" {

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/tool.hpp"
+#include "field/analysis_cache.hpp"
 #include "refine/leave_one_out.hpp"
 #include "refine/projection.hpp"
 
@@ -111,12 +112,18 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     set_exr_threads(0);
     for (size_t s = 0; s < list.size(); s += threads) {
       std::vector<std::future<Image>> jobs;
+      std::vector<char> hits(threads, 0);
       for (size_t j = s; j < std::min(list.size(), s + threads); ++j)
         jobs.push_back(std::async(std::launch::async, [&, j] {
-          const std::string p = image_path(opt.images, list[j]);
-          return crop_and_box(read_field_image(p, &like), opt.roi, opt.box, p);
+          bool hit = false;
+          Image img = read_analysis_image(image_path(opt.images, list[j]), &like, opt.roi, opt.box, opt.analysis_cache, &hit);
+          hits[j - s] = hit;
+          return img;
         }));
-      for (size_t j = s; j < std::min(list.size(), s + threads); ++j) imgs[list[j]] = jobs[j - s].get();
+      for (size_t j = s; j < std::min(list.size(), s + threads); ++j) {
+        imgs[list[j]] = jobs[j - s].get();
+        r.images_from_cache += hits[j - s];
+      }
     }
     r.images_read = static_cast<int>(list.size());
     std::vector<double> values(missing.size());

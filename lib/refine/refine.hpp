@@ -43,6 +43,7 @@ struct RefineOptions {
   double plateau = 0;                        // stop when the total error fell by less than this fraction ...
   int patience = 3;                          // ... in each of this many iterations in a row
   std::string images = "images";
+  std::string analysis_cache;                // folder of the analysis cache (field/analysis_cache.hpp); "": none
   Roi roi;
   int box = 1;
 };
@@ -67,7 +68,7 @@ struct RefineResult {
   std::string stop;                            // empty: go on
   int plateau_count = 0;
   long pairs_computed = 0, pairs_reused = 0;
-  int images_read = 0;
+  int images_read = 0, images_from_cache = 0;
 };
 
 // `previous_total` and `previous_plateau_count`: from the previous iteration's errors (negative: none).

@@ -1,5 +1,6 @@
 // refine-next: analyse S_j and its images, and choose S_j+1 (paper section 8.2).
 #include <cmath>
+#include <filesystem>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -50,6 +51,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::IsMember({"latlong", "angular", "fisheye"}));
   tool.app.add_option("--light-rotate-deg", light_rotate_deg, "the light turned about the vertical axis")
       ->capture_default_str()->check(CLI::Range(-1e6, 1e6));
+  tool.app.add_option("--analysis-cache", opt.analysis_cache,
+                      "keep the images as the analysis sees them (cropped, box-filtered, raw floats) in this folder, "
+                      "each entry used only while its image file is unchanged");
   tool.app.add_option("--roi", roi_v, "X,Y,W,H region analysed")->delimiter(',')->expected(4);
   tool.app.add_option("--box", opt.box, "average k x k boxes first")->capture_default_str()->check(CLI::Range(1, 64));
   return tool.run(argc, argv, [&] {
@@ -73,6 +77,11 @@ int main(int argc, char** argv) {
       return;
     }
     const rf::Triangulation tri = rf::read_tri(tri_path);
+    if (!opt.analysis_cache.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(opt.analysis_cache, ec);
+      if (ec) throw rf::Error(opt.analysis_cache, "", "cannot create the analysis cache folder: " + ec.message());
+    }
     if (!light_path.empty()) {
       if (opt.measure != rf::ErrorMeasure::loo_area2)
         throw rf::Error(light_path, "", "a target light weights loo-area2; give --error loo-area2");
@@ -127,7 +136,7 @@ int main(int argc, char** argv) {
                     {"skipped", skip}, {"total_error", r.total_error}, {"total_norm2", r.total_norm2},
                     {"plateau_count", r.plateau_count}, {"stop", r.stop.empty() ? rf::json(nullptr) : rf::json(r.stop)},
                     {"pairs_computed", r.pairs_computed}, {"pairs_reused", r.pairs_reused},
-                    {"images_read", r.images_read}};
+                    {"images_read", r.images_read}, {"images_from_cache", r.images_from_cache}};
     errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     rf::write_manifest(errors_path, errors, "errors");
     if (!inner_out.empty()) rf::write_manifest(inner_out, rf::inner_to_json(inner, config), "inner");

@@ -1,0 +1,18 @@
+// A cache of the images as the analysis sees them (cropped and box-filtered, raw floats), so that an adaptive
+// iteration reads a neighbour's image without decoding its EXR again. Each entry records the identity of the image
+// file it came from (device, inode, size, modification time) and the region and box; an entry is used only while all
+// of these still match, and is written atomically, so it never disagrees with the images and a killed run leaves
+// either the old entry or the new one. Deleting the cache folder costs only time.
+#pragma once
+#include <string>
+
+#include "field/field.hpp"
+
+namespace rf {
+
+// crop_and_box(read_field_image(path, like), roi, box): from `cache_dir`/<file name>.f32 when that entry matches
+// `path`, else from the EXR (and the entry is written). `cache_dir` empty: no cache. *hit (if given): from the cache.
+Image read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,
+                          const std::string& cache_dir, bool* hit = nullptr);
+
+}  // namespace rf
