@@ -88,6 +88,10 @@ setup() {
   run --separate-stderr refine-next set.json --tri tri.json --error loo --light quarter.exr -o x.json --errors ex.json
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"give --error loo-area2"* ]]
+  run --separate-stderr refine-next set.json --tri tri.json --light quarter.exr --light-rotate-deg nan -o x.json --errors ex.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *"--light-rotate-deg: is not a finite number"* ]]
+  [ ! -e x.json ] && [ ! -e ex.json ]
 }
 
 @test "refine-next: a second iteration reuses the inner products and gives the same bytes as without them" {

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   tool.app.add_option("--light-projection", light_proj, "its projection: latlong, angular, fisheye")
       ->capture_default_str()->check(CLI::IsMember({"latlong", "angular", "fisheye"}));
   tool.app.add_option("--light-rotate-deg", light_rotate_deg, "the light turned about the vertical axis")
-      ->capture_default_str()->check(CLI::Range(-1e6, 1e6));
+      ->capture_default_str();
   tool.app.add_option("--analysis-cache", opt.analysis_cache,
                       "keep the images as the analysis sees them (cropped, box-filtered, raw floats) in this folder, "
                       "each entry used only while its image file is unchanged");
@@ -83,6 +83,8 @@ int main(int argc, char** argv) {
       if (ec) throw rf::Error(opt.analysis_cache, "", "cannot create the analysis cache folder: " + ec.message());
     }
     if (!light_path.empty()) {
+      if (!std::isfinite(light_rotate_deg))
+        throw rf::Error("", "--light-rotate-deg", "is not a finite number of degrees");
       if (opt.measure != rf::ErrorMeasure::loo_area2)
         throw rf::Error(light_path, "", "a target light weights loo-area2; give --error loo-area2");
       const rf::Image map = rf::read_exr(light_path);
