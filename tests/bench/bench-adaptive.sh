@@ -5,9 +5,10 @@
 #   adaptive sessions (pipelines/adaptive.mk with its defaults: N0, M, ERROR_MEASURE), one per start seed (SEEDS),
 #   run to 1024 images and evaluated at every iteration;
 # each field against REF_N reference directions of the same scene (point light, relative SSE, sse-eval), and relit in
-# 3 real environment maps x 8 rotations against the reference field relit in the same light (environment light:
-# geometric and arithmetic mean of the 24 relative SSEs). The reference shares no direction with any field (the
-# closest pair is printed). Then refine-next + triangulate per new image at the paper's resolution, 453x224.
+# 3 real environment maps x 8 rotations against a field of ENV_REF_N directions relit in the same light (environment
+# light: geometric and arithmetic mean of the 24 relative SSEs). That reference must be far denser than the fields:
+# the 2000-direction field relit in studio.exr is itself 7.6e-4 off the 8000-direction one (the bottle), about the
+# error of a fixed 1024 field. The references share no direction with any field (the closest pair is printed). Then refine-next + triangulate per new image at the paper's resolution, 453x224.
 # Tables on stdout, CSV in build/bench/.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -16,6 +17,7 @@ OUT=$ROOT/build/bench
 W=${BENCH_WORK:-$ROOT/build/bench/work}
 RES=${RES:-48}
 REF_N=${REF_N:-2000}
+ENV_REF_N=${ENV_REF_N:-8000}
 SCENES=${SCENES:-bottle board figure}
 SEEDS=${SEEDS:-1 2 3}
 NS=${NS:-256 512 1024}
@@ -49,13 +51,15 @@ stats() {  # values on stdin -> "mean min max"
 for scene in $SCENES; do
   R=$W/ref-$scene-$RES
   if [ ! -s "$R/done" ]; then
-    rm -rf "$R"; mkdir -p "$R/images"
+    rm -rf "$R"; mkdir -p "$R/images" "$R/env/images"
     "$B/fixed-pattern" -n "$REF_N" --seed 1000 -o "$R/set.json"
     "$B/rig-render" --scene "$scene" --set "$R/set.json" --out-dir "$R/images" --width "$RES" --height "$RES" -q
-    "$B/triangulate" "$R/set.json" -o "$R/tri.json"
+    "$B/fixed-pattern" -n "$ENV_REF_N" --seed 1001 -o "$R/env/set.json"
+    "$B/rig-render" --scene "$scene" --set "$R/env/set.json" --out-dir "$R/env/images" --width "$RES" --height "$RES" -q
+    "$B/triangulate" "$R/env/set.json" -o "$R/env/tri.json"
     for m in $MAPS; do for r in $ROTS; do
-      "$B/weights" "$R/tri.json" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$R/w.json"
-      "$B/relight" "$R/w.json" --images "$R/images" -q -o "$R/env-$m-$r.exr"
+      "$B/weights" "$R/env/tri.json" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$R/w.json"
+      "$B/relight" "$R/w.json" --images "$R/env/images" -q -o "$R/env-$m-$r.exr"
     done; done
     touch "$R/done"
   fi
@@ -90,7 +94,7 @@ for scene in $SCENES; do
     done
   done
   echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, the pipeline's error measure; seeds: $SEEDS; mean [min, max] over seeds"
-  echo "# the $REF_N references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction"
+  echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light against $ENV_REF_N directions relit"
   printf "%-5s | %-27s %-27s %-18s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
     "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"
   for n in $NS; do
