@@ -94,6 +94,9 @@ bench-field: deps
 	$(MAKE) --no-print-directory all build/bench-exr-read && tests/bench/bench-field.sh
 bench-adaptive: deps
 	$(MAKE) --no-print-directory all && tests/bench/bench-adaptive.sh
+# after bench-adaptive (its references and fixed fields): sessions refined for the light they are relit in
+bench-light-aware: deps
+	$(MAKE) --no-print-directory all && tests/bench/bench-light-aware.sh
 bench-hdr: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory all build/bench-hdr build/exr-rel && tests/bench/bench-hdr.sh
@@ -126,5 +129,5 @@ view: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-viewer bench-hdr bench-rig demo report view clean
+.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)
