@@ -144,11 +144,14 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   # the fixed run starts from the adaptive run's reference: the same files, not captured again
   for f in set.json capture.json images/7.exr; do cmp d/adaptive/ref/$f d/fixed/ref/$f; done
   [ ! -e d/fixed/log/ref/capture.json.json ] && [ -e d/adaptive/log/ref/capture.json.json ]
-  # the summary's rows are the two evaluations, both at 24 images
-  for m in adaptive fixed; do
+  for f in set.json capture.json images/7.exr; do cmp d/adaptive/ref/$f d/light-aware/ref/$f; done
+  jq -e '.refinement.light.file | endswith("studio.exr")' d/light-aware/iter/002/set.json
+  # the summary's rows are the evaluations, all at 24 images: point light, then relit in the three maps
+  for m in adaptive light-aware fixed; do
     row=$(grep "^$m " <<<"$output")
     [ "$(awk '{print $2}' <<<"$row")" -eq 24 ]
-    close "$(awk '{print $4}' <<<"$row")" "$(jq .relative_sse d/$m/eval/ref.json)" 1e-4
+    close "$(awk '{print $3}' <<<"$row")" "$(jq .relative_sse d/$m/eval/ref.json)" 1e-4
+    close "$(awk '{print $5}' <<<"$row")" "$(jq .relative_sse d/$m/report/compare/field-studio.json)" 1e-4
   done
   [ -s d/report/index.html ]
 }
