@@ -1,6 +1,7 @@
 #include "light/target.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -81,7 +82,16 @@ std::vector<double> light_per_triangle(const Locator& loc, const Image& map, con
   if (how.projection == Projection::angular && map.width != map.height)
     throw Error("", "map", "an angular map must be square, this one is " + std::to_string(map.width) + "x" +
                                std::to_string(map.height));
-  std::vector<double> w(loc.triangulation().tris.size(), 0.0);
+  const Triangulation& tri = loc.triangulation();
+  std::vector<double> w(tri.tris.size(), 0.0);
+  // Light between the boundary and the horizon is interpolated along the boundary edge above it (the arc rule): it
+  // belongs to that edge's triangle.
+  std::map<std::pair<int, int>, int> edge_triangle;
+  for (size_t t = 0; t < tri.tris.size(); ++t)
+    for (int e = 0; e < 3; ++e) {
+      const int a = tri.tris[t][e], b = tri.tris[t][(e + 1) % 3];
+      edge_triangle[{std::min(a, b), std::max(a, b)}] = static_cast<int>(t);
+    }
   const double cr = std::cos(how.rotate_rad), sr = std::sin(how.rotate_rad);
   for (int y = 0; y < map.height; ++y)
     for (int x = 0; x < map.width; ++x) {
@@ -91,8 +101,15 @@ std::vector<double> light_per_triangle(const Locator& loc, const Image& map, con
       for (int p = 0; p < np; ++p) {
         const Vec3 d = rotate_about_z(parts[p].dir, cr, sr);
         if (d.z() < 0) continue;
-        const int t = loc.find(d);
-        if (t >= 0) w[t] += how.scale * (static_cast<double>(px[0]) + px[1] + px[2]) / 3 * parts[p].solid_angle;
+        int t = loc.find(d);
+        if (t < 0) {
+          const Lambda arc = lambda_on_arc(tri, d);
+          const auto it = arc.v[1] < 0 ? edge_triangle.end()
+                                       : edge_triangle.find({std::min(arc.v[0], arc.v[1]), std::max(arc.v[0], arc.v[1])});
+          if (it == edge_triangle.end()) continue;
+          t = it->second;
+        }
+        w[t] += how.scale * (static_cast<double>(px[0]) + px[1] + px[2]) / 3 * parts[p].solid_angle;
       }
     }
   return w;

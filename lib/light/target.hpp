@@ -56,8 +56,9 @@ LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map
 LightWeights weights_for_lights(const Locator& loc, Scheme scheme, const std::vector<DirectionalLight>& lights);
 
 // The light's energy over each triangle of T, integral of (L_r + L_g + L_b) / 3 dw, summed over the texels whose
-// centre lies in it (in texel order, so the result does not depend on threads); light outside T (between its
-// boundary and the horizon, or below) belongs to no triangle.
+// centre lies in it (in texel order, so the result does not depend on threads); light between T's boundary and the
+// horizon belongs to the triangle of the boundary edge above it (the arc rule interpolates it from that edge's ends),
+// light below the horizon to none.
 std::vector<double> light_per_triangle(const Locator& loc, const Image& map, const MapLight& how);
 
 // One texel of a map: its direction in the map's own frame (before rotation) and solid angle. A latlong row across

@@ -144,3 +144,43 @@ TEST(TargetLight, LatlongFollowsBlendersConvention) {
 
 }  // namespace
 }  // namespace rf
+
+namespace rf {
+namespace {
+
+// The light over each triangle: a constant map gives every triangle about its solid angle (texel centres decide,
+// so within the texels along its edges) and the whole upper hemisphere in all (the band under the boundary goes to
+// the boundary edges' triangles); a map lit on one side lights only the triangles on that side.
+TEST(TargetLight, LightPerTriangle) {
+  const Triangulation t = field(300);
+  const Locator loc(t);
+  const Image one = latlong(1024, 512, [](const Vec3&) { return Rgb{{1, 1, 1}}; });
+  const std::vector<double> w = light_per_triangle(loc, one, MapLight{});
+  ASSERT_EQ(w.size(), t.tris.size());
+  double sum = 0, worst = 0;
+  std::vector<char> on_boundary(t.dirs.size(), 0);
+  for (int v : t.boundary) on_boundary[v] = 1;
+  for (size_t k = 0; k < w.size(); ++k) {
+    sum += w[k];
+    const auto& v = t.tris[k];
+    if (on_boundary[v[0]] || on_boundary[v[1]] || on_boundary[v[2]]) continue;
+    const double omega = solid_angle(t.dirs[v[0]], t.dirs[v[1]], t.dirs[v[2]]);
+    worst = std::max(worst, std::abs(w[k] - omega) / omega);
+  }
+  EXPECT_NEAR(sum, 2 * M_PI, 1e-9);  // every texel above the horizon goes to one triangle
+  EXPECT_LT(worst, 0.05);            // 0.35 degree texels against triangles of about 8 degrees: measured 1.4%
+  const Image east = latlong(1024, 512, [](const Vec3& d) { return Rgb{{d.y() > 0 ? 1.0 : 0.0, 0, 0}}; });
+  const std::vector<double> e = light_per_triangle(loc, east, MapLight{});
+  for (size_t k = 0; k < e.size(); ++k) {
+    const auto& v = t.tris[k];
+    if (t.dirs[v[0]].y() < 0 && t.dirs[v[1]].y() < 0 && t.dirs[v[2]].y() < 0) {
+      EXPECT_EQ(e[k], 0.0);
+    }
+    if (t.dirs[v[0]].y() > 0 && t.dirs[v[1]].y() > 0 && t.dirs[v[2]].y() > 0) {
+      EXPECT_GT(e[k], 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rf
