@@ -50,7 +50,7 @@ stats() {  # values on stdin -> "mean min max"
 
 for scene in $SCENES; do
   R=$W/ref-$scene-$RES
-  if [ ! -s "$R/done" ]; then
+  if [ ! -e "$R/done" ]; then
     rm -rf "$R"; mkdir -p "$R/images" "$R/env/images"
     "$B/fixed-pattern" -n "$REF_N" --seed 1000 -o "$R/set.json"
     "$B/rig-render" --scene "$scene" --set "$R/set.json" --out-dir "$R/images" --width "$RES" --height "$RES" -q
@@ -113,13 +113,14 @@ for scene in $SCENES; do
       "$fe [$felo, $fehi]" "$ae [$aelo, $aehi]" "$(awk -v a="$ae" -v f="$fe" 'BEGIN { printf "%.2f", a / f }')" "$fm" "$am"
   done
   # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
-  for T in "$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" "$W/fixed-$scene-$RES-1024-${SEEDS%% *}/tri.json"; do
-    jq -r --arg name "$(basename "$(dirname "$(dirname "$T")")")" '
+  for x in "adaptive $(( n0 + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \
+           "fixed 1024:$W/fixed-$scene-$RES-1024-${SEEDS%% *}/tri.json"; do
+    jq -r --arg name "${x%%:*}" '
       (.vertices | map({(.id | tostring): .dir}) | add) as $d
       | [.triangles[].ids | [[.[0],.[1]], [.[1],.[2]], [.[2],.[0]]][] | sort] | unique
       | map([$d[.[0] | tostring], $d[.[1] | tostring]] | (.[0][0]*.[1][0] + .[0][1]*.[1][1] + .[0][2]*.[1][2]) | if . > 1 then 1 else . end | acos * 57.29577951308232)
       | sort | . as $a | [10, 50, 90] | map($a[(($a | length) * . / 100 | floor)] * 100 | round / 100)
-      | "  edge angles \($name): p10 \(.[0])° p50 \(.[1])° p90 \(.[2])° (narrow kernel d10% 4.87°, d50% 8.18°)"' "$T"
+      | "  edge angles, \($name) (first seed): p10 \(.[0])° p50 \(.[1])° p90 \(.[2])° (narrow kernel d10% 4.87°, d50% 8.18°)"' "${x#*:}"
   done
 done
 

@@ -27,7 +27,7 @@ in_light() {  # scene map tri images -> relative SSE against the dense reference
 }
 stats() { awk '{ s += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%.3g [%.3g, %.3g]", s / NR, lo, hi }'; }
 for scene in $SCENES; do
-  [ -s "$W/ref-$scene-$RES/done" ] || { echo "bench-light-aware: $W/ref-$scene-$RES: no reference; run make bench-adaptive first" >&2; exit 1; }
+  [ -e "$W/ref-$scene-$RES/done" ] || { echo "bench-light-aware: $W/ref-$scene-$RES: no reference; run make bench-adaptive first" >&2; exit 1; }
   for map in $MAPS; do
     for seed in $SEEDS; do
       for n in $NS; do
