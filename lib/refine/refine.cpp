@@ -139,15 +139,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   auto ip = [&](int a, int b) { return inner.at({std::min(tri.ids[a], tri.ids[b]), std::max(tri.ids[a], tri.ids[b])}); };
 
   // 3. The error of every direction: leave-one-out, or the projection onto its one-ring (Eq. 7).
-  r.error.resize(n), r.norm2.resize(n);
-  for (int i = 0; i < n; ++i) {
-    if (loo) {
-      r.norm2[i] = ip(i, i);
-      r.error[i] = leave_one_out_error(r.predicted_by[i], i, ip);
-      r.total_error += r.error[i];
-      r.total_norm2 += r.norm2[i];
-      continue;
-    }
+  auto projection = [&](int i) {
     const auto& ring = tri.one_rings[i];
     const int k = static_cast<int>(ring.size());
     Eigen::MatrixXd G(k, k);
@@ -156,8 +148,12 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
       b(a) = ip(ring[a], i);
       for (int c = 0; c < k; ++c) G(a, c) = ip(ring[a], ring[c]);
     }
+    return projection_error(G, b, ip(i, i)).error;
+  };
+  r.error.resize(n), r.norm2.resize(n);
+  for (int i = 0; i < n; ++i) {
     r.norm2[i] = ip(i, i);
-    r.error[i] = projection_error(G, b, r.norm2[i]).error;
+    r.error[i] = loo ? leave_one_out_error(r.predicted_by[i], i, ip) : projection(i);
     r.total_error += r.error[i];
     r.total_norm2 += r.norm2[i];
   }
