@@ -137,17 +137,21 @@ for round in 1 2; do
   for j in 1 $((iters - 1)); do
     jj=$(printf %03d $j); pj=$(printf %03d $((j - 1))); nx=$(printf %03d $((j + 1)))
     T=$(mktemp -d "$W/speed.XXXXXX")
+    # as in the session: the analysis cache holds the images earlier iterations read, not this iteration's new ones
+    for id in $(jq -r --argjson j "$j" '.directions[] | select(.iteration == $j) | .id' "$A/iter/$jj/set.json"); do
+      rm -f "$A/cache/analysis/$id.exr.f32"
+    done
     ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/r.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
-        -m "$m" --cache iter/$pj/inner.json --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" )
+        -m "$m" --cache iter/$pj/inner.json --analysis-cache cache/analysis --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" )
     /usr/bin/time -f '%e %U %S' -o "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
-    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions | length)"' "$T/e.json")" >> "$W/speed.txt.$round"
+    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions | length) \(.images_from_cache)"' "$T/e.json")" >> "$W/speed.txt.$round"
     rm -rf "$T"
   done
 done
 for j in 1 $((iters - 1)); do
-  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; k++; pc = $8; pr = $9; ir = $10; n = $11 }
-    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall per new image; %d pairs computed, %d reused, %d images read; paper ratio %.0fx\n",
-          j, n, w / k, c / k, k, 1000 * w / k / m, pc, pr, ir, 1.9 / (w / k / m) }' "$W/speed.txt.1" "$W/speed.txt.2"
+  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12 }
+    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall)\n",
+          j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m) }' "$W/speed.txt.1" "$W/speed.txt.2"
 done
 rm -f "$W/speed.txt.1" "$W/speed.txt.2"
 echo "CSV: $CSV"
