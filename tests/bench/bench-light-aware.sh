@@ -16,7 +16,7 @@ SEEDS=${SEEDS:-1 2 3}
 NS="256 512 1024"
 ENVMAPS=$ROOT/tests/data/envmaps
 CSV=$OUT/light-aware.csv
-echo "method,scene,map,seed,n,env_relative_sse" > "$CSV"
+echo "method,scene,map,seed,n,env_relative_sse,session_s" > "$CSV"
 in_light() {  # scene map tri images -> relative SSE against the dense reference relit in the map
   local X
   X=$(mktemp -d "$W/la.XXXXXX")
@@ -37,22 +37,26 @@ for scene in $SCENES; do
       done
       A=$W/light-aware-$scene-$RES-$map-$seed
       rm -rf "$A"
+      t0=$(date +%s.%N)
       make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" TOLERANCE=0 \
         WIDTH="$RES" HEIGHT="$RES" MAP="$ENVMAPS/$map.exr" LIGHT_AWARE=1 "$A/iter/060/capture.json" "$A/iter/060/tri.json" >/dev/null 2>&1
+      secs=$(echo "$(date +%s.%N) - $t0" | bc)  # the whole session to 1024 images, capture included
       for j in 012 028 060; do  # 64 + 16 j = 256, 512, 1024
         [ -s "$A/iter/$j/tri.json" ] || "$B/triangulate" "$A/iter/$j/set.json" -o "$A/iter/$j/tri.json"
-        echo "light-aware,$scene,$map,$seed,$(jq '.directions | length' "$A/iter/$j/set.json"),$(in_light "$scene" "$map" "$A/iter/$j/tri.json" "$A/images")" >> "$CSV"
+        echo "light-aware,$scene,$map,$seed,$(jq '.directions | length' "$A/iter/$j/set.json"),$(in_light "$scene" "$map" "$A/iter/$j/tri.json" "$A/images"),$secs" >> "$CSV"
       done
     done
   done
   echo "# $scene, ${RES}x$RES, narrow: relative SSE in each map (unrotated), mean [min, max] over seeds: $SEEDS"
-  printf "%-8s %5s  %-28s %-28s %s\n" map n fixed light-aware ratio
+  printf "%-8s %5s  %-28s %-28s %-6s %s\n" map n fixed light-aware ratio "session s (to 1024, capture included)"
   for map in $MAPS; do
     for n in $NS; do
       f=$(awk -F, -v s="$scene" -v m="$map" -v n="$n" '$1 == "fixed" && $2 == s && $3 == m && $5 == n { print $6 }' "$CSV")
       a=$(awk -F, -v s="$scene" -v m="$map" -v n="$n" '$1 == "light-aware" && $2 == s && $3 == m && $5 == n { print $6 }' "$CSV")
-      printf "%-8s %5s  %-28s %-28s %.2f\n" "$map" "$n" "$(stats <<<"$f")" "$(stats <<<"$a")" \
-        "$(paste <(echo "$a" | awk '{ s += $1 } END { print s / NR }') <(echo "$f" | awk '{ s += $1 } END { print s / NR }') | awk '{ print $1 / $2 }')"
+      t=$(awk -F, -v s="$scene" -v m="$map" -v n="$n" '$1 == "light-aware" && $2 == s && $3 == m && $5 == n { print $7 }' "$CSV")
+      printf "%-8s %5s  %-28s %-28s %-6.3f %s\n" "$map" "$n" "$(stats <<<"$f")" "$(stats <<<"$a")" \
+        "$(paste <(echo "$a" | awk '{ s += $1 } END { print s / NR }') <(echo "$f" | awk '{ s += $1 } END { print s / NR }') | awk '{ print $1 / $2 }')" \
+        "$(stats <<<"$t")"
     done
   done
 done
