@@ -78,10 +78,16 @@ void add_lambda(const Lambda& l, const Rgb& rad_times_omega, std::vector<Rgb>& d
 
 }  // namespace
 
-std::vector<double> light_per_triangle(const Locator& loc, const Image& map, const MapLight& how) {
+namespace {
+void check_map_shape(const Image& map, const MapLight& how) {
   if (how.projection == Projection::angular && map.width != map.height)
     throw Error("", "map", "an angular map must be square, this one is " + std::to_string(map.width) + "x" +
                                std::to_string(map.height));
+}
+}  // namespace
+
+std::vector<double> light_per_triangle(const Locator& loc, const Image& map, const MapLight& how) {
+  check_map_shape(map, how);
   const Triangulation& tri = loc.triangulation();
   std::vector<double> w(tri.tris.size(), 0.0);
   // Light between the boundary and the horizon is interpolated along the boundary edge above it (the arc rule): it
@@ -116,9 +122,7 @@ std::vector<double> light_per_triangle(const Locator& loc, const Image& map, con
 }
 
 LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map, const MapLight& how) {
-  if (how.projection == Projection::angular && map.width != map.height)
-    throw Error("", "map", "an angular map must be square, this one is " + std::to_string(map.width) + "x" +
-                               std::to_string(map.height));
+  check_map_shape(map, how);
   const int n = static_cast<int>(loc.triangulation().dirs.size());
   const int rows_per_block = 4;
   const int nblocks = (map.height + rows_per_block - 1) / rows_per_block;
