@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -53,7 +54,8 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-void write_atomic(const std::string& path, const std::function<void(const std::string&)>& write) {
+namespace {
+void write_atomic_impl(const std::string& path, const std::function<void(const std::string&)>& write, bool may_be_empty) {
   const std::string dir = parent_dir(path);
   const std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
   std::string tmpl = dir + "/." + base + ".tmp.XXXXXX";
@@ -64,6 +66,9 @@ void write_atomic(const std::string& path, const std::function<void(const std::s
   const std::string tmp = tmpl;
   try {
     write(tmp);
+    struct stat st;
+    if (!may_be_empty && (::stat(tmp.c_str(), &st) != 0 || st.st_size == 0))
+      throw Error(path, "", "nothing was written (is the disk full?)");
     fsync_path(tmp, O_RDWR);
     if (::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path, "", "cannot rename into place: " + errno_text());
   } catch (...) {
@@ -72,6 +77,33 @@ void write_atomic(const std::string& path, const std::function<void(const std::s
   }
   fsync_path(dir, O_RDONLY);
 }
+}  // namespace
+
+void write_atomic(const std::string& path, const std::function<void(const std::string&)>& write) {
+  write_atomic_impl(path, write, false);
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  write_atomic_impl(
+      path,
+      [&](const std::string& tmp) {
+        const int fd = ::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+        if (fd < 0) throw Error(path, "", "cannot write: " + errno_text());
+        size_t done = 0;
+        while (done < bytes.size()) {
+          const ssize_t k = ::write(fd, bytes.data() + done, bytes.size() - done);
+          if (k < 0 && errno == EINTR) continue;
+          if (k <= 0) {
+            const std::string why = k < 0 ? errno_text() : "no progress";
+            ::close(fd);
+            throw Error(path, "", "cannot write: " + why);
+          }
+          done += static_cast<size_t>(k);
+        }
+        if (::close(fd) != 0) throw Error(path, "", "cannot write: " + errno_text());
+      },
+      true);
+}
 
 void write_text(const std::string& path, const std::string& text) {
   if (path == "-") {
@@ -79,12 +111,7 @@ void write_text(const std::string& path, const std::string& text) {
     if (!std::cout) throw Error("-", "", "cannot write to standard output");
     return;
   }
-  write_atomic(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw Error(path, "", "cannot write: " + errno_text());
-  });
+  write_bytes(path, text);
 }
 
 }  // namespace rf

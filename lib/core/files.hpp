@@ -10,10 +10,15 @@ std::string read_text(const std::string& path);
 
 // Calls write(tmp_path) to produce the file under a temporary name in the same folder, then fsyncs it,
 // renames it over `path` and fsyncs the folder. On any failure the temporary is removed and `path` is
-// untouched. This is the only way the project writes an output file.
+// untouched. This is the only way the project writes an output file. A writer that leaves an empty file (a library
+// that cannot report a full disk) is an error too.
 void write_atomic(const std::string& path, const std::function<void(const std::string& tmp_path)>& write);
 
-// Text output: "-" writes to standard output, anything else goes through write_atomic.
+// Bytes to a file through write_atomic, every write and the close checked: a full disk is an error naming the file,
+// never a short or empty file in place of the old one. Every output the project encodes itself goes this way.
+void write_bytes(const std::string& path, const std::string& bytes);
+
+// Text output: "-" writes to standard output, anything else goes through write_bytes.
 void write_text(const std::string& path, const std::string& text);
 
 bool file_exists(const std::string& path);

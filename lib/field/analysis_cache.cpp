@@ -81,14 +81,10 @@ Image read_analysis_image(const std::string& path, const Image* like, const Roi&
   Header h = want;
   h.source_w = source.width, h.source_h = source.height, h.width = img.width, h.height = img.height;
   h.kernel_len = static_cast<int32_t>(kernel.size());
-  write_atomic(entry, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(&h), sizeof h);
-    out.write(kernel.data(), static_cast<std::streamsize>(kernel.size()));
-    out.write(reinterpret_cast<const char*>(img.rgb.data()), static_cast<std::streamsize>(img.rgb.size() * sizeof(float)));
-    out.close();
-    if (!out) throw Error(entry, "", "cannot write the analysis cache entry");
-  });
+  std::string bytes(reinterpret_cast<const char*>(&h), sizeof h);
+  bytes += kernel;
+  bytes.append(reinterpret_cast<const char*>(img.rgb.data()), img.rgb.size() * sizeof(float));
+  write_bytes(entry, bytes);
   img.attrs.clear();
   if (!kernel.empty()) img.attrs["kernel"] = kernel;
   return img;

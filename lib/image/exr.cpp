@@ -5,6 +5,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStdIO.h>
 #include <ImfTestFile.h>
 #include <ImfThreading.h>
 #include <ImfStringAttribute.h>
@@ -65,7 +66,10 @@ Image read_exr(const std::string& path) {
 void write_exr(const std::string& path, const Image& img, PixelFormat format) {
   if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3)
     throw Error(path, "", "image has no pixels or a wrong buffer size");
-  write_atomic(path, [&](const std::string& tmp) {
+  // Encoded in memory, then written by write_bytes: OpenEXR writes its offset table in a destructor, which cannot
+  // report a full disk.
+  std::string bytes;
+  {
     try {
       Imf::Header header(img.width, img.height);
       const Imf::PixelType pt = format == PixelFormat::half ? Imf::HALF : Imf::FLOAT;
@@ -73,7 +77,9 @@ void write_exr(const std::string& path, const Image& img, PixelFormat format) {
       header.channels().insert("G", Imf::Channel(pt));
       header.channels().insert("B", Imf::Channel(pt));
       for (const auto& [k, v] : img.attrs) header.insert("rf:" + k, Imf::StringAttribute(v));
-      Imf::OutputFile file(tmp.c_str(), header);
+      Imf::StdOSStream os;
+      {
+      Imf::OutputFile file(os, header);
       Imf::FrameBuffer fb;
       const Imath::Box2i dw = header.dataWindow();
       std::vector<half> halfs;
@@ -91,10 +97,58 @@ void write_exr(const std::string& path, const Image& img, PixelFormat format) {
       }
       file.setFrameBuffer(fb);
       file.writePixels(img.height);
+      }
+      bytes = os.str();
     } catch (const std::exception& e) {
       throw Error(path, "", std::string("cannot write OpenEXR: ") + e.what());
     }
-  });
+  }
+  write_bytes(path, bytes);
+}
+
+bool exr_complete(const std::string& path, int width, int height, std::string* why) {
+  try {
+    Imf::InputFile f(path.c_str());
+    const Imath::Box2i dw = f.header().dataWindow();
+    const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
+    // A file cut short lacks its last block of pixels (they are written in order): decode the last row only.
+    bool whole = f.isComplete();
+    if (whole) {
+      std::vector<float> row(static_cast<size_t>(w) * 4);
+      Imf::FrameBuffer fb;
+      int c = 0;
+      for (auto ch = f.header().channels().begin(); ch != f.header().channels().end() && c < 4; ++ch, ++c)
+        fb.insert(ch.name(),  // y stride 0: every row lands in the one row buffer
+                  Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(row.data() + c - static_cast<ptrdiff_t>(dw.min.x) * 4),
+                             4 * sizeof(float), 0));
+      f.setFrameBuffer(fb);
+      try {
+        f.readPixels(dw.max.y, dw.max.y);
+      } catch (const std::exception&) {
+        whole = false;
+      }
+    }
+    if (!whole) {
+      if (why) *why = "is cut short (not all its pixels are there)";
+      return false;
+    }
+    if (width > 0 && (w != width || h != height)) {
+      if (why) *why = "is " + std::to_string(w) + "x" + std::to_string(h) + ", not " + std::to_string(width) + "x" + std::to_string(height);
+      return false;
+    }
+    return true;
+  } catch (const std::exception&) {
+    if (why) *why = "is not a readable OpenEXR image";
+    return false;
+  }
+}
+
+bool keep_existing_image(const std::string& tool, const std::string& path, int width, int height) {
+  if (!file_exists(path)) return false;
+  std::string why;
+  if (exr_complete(path, width, height, &why)) return true;
+  std::fprintf(stderr, "%s: %s: %s; captured again\n", tool.c_str(), path.c_str(), why.c_str());
+  return false;
 }
 
 void check_finite(const Image& img, const std::string& path) {

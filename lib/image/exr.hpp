@@ -24,6 +24,14 @@ std::string attr_number(double v);
 Image read_exr(const std::string& path);
 void write_exr(const std::string& path, const Image& img, PixelFormat format);
 
+// Whether path is an OpenEXR image with all its pixels there (a file cut short by a crash or a full disk is not) and,
+// when width > 0, of width x height. Reads the header and the offset table only; *why says what is wrong.
+bool exr_complete(const std::string& path, int width, int height, std::string* why);
+
+// An image a capture step may keep ("already there"): missing gives false; there but not complete or of another size
+// gives false with one line on stderr ("tool: path: ...; captured again"), so that the step captures it again.
+bool keep_existing_image(const std::string& tool, const std::string& path, int width, int height);
+
 // Throws rf::Error naming the first NaN or Inf pixel.
 void check_finite(const Image& img, const std::string& path);
 

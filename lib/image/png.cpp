@@ -38,17 +38,28 @@ double auto_exposure(const Image& img, double percentile) {
   return peak[k] > 0 ? -std::log2(peak[k]) : 0;
 }
 
+namespace {
+// The PNG encoded in memory (libpng's simplified API), for write_bytes.
+std::string png_bytes(const std::string& path, int width, int height, png_uint_32 format, const void* pixels) {
+  png_image p{};
+  p.version = PNG_IMAGE_VERSION;
+  p.width = width, p.height = height;
+  p.format = format;
+  png_alloc_size_t size = 0;
+  if (!png_image_write_get_memory_size(p, size, 0, pixels, 0, nullptr))
+    throw Error(path, "", std::string("cannot write PNG: ") + p.message);
+  std::string bytes(size, '\0');
+  if (!png_image_write_to_memory(&p, bytes.data(), &size, 0, pixels, 0, nullptr))
+    throw Error(path, "", std::string("cannot write PNG: ") + p.message);
+  bytes.resize(size);
+  return bytes;
+}
+}  // namespace
+
 void write_png(const std::string& path, const Image8& img) {
   if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3)
     throw Error(path, "", "image has no pixels or a wrong buffer size");
-  write_atomic(path, [&](const std::string& tmp) {
-    png_image p{};
-    p.version = PNG_IMAGE_VERSION;
-    p.width = img.width, p.height = img.height;
-    p.format = PNG_FORMAT_RGB;
-    if (!png_image_write_to_file(&p, tmp.c_str(), 0, img.rgb.data(), 0, nullptr))
-      throw Error(path, "", std::string("cannot write PNG: ") + p.message);
-  });
+  write_bytes(path, png_bytes(path, img.width, img.height, PNG_FORMAT_RGB, img.rgb.data()));
 }
 
 namespace {
@@ -105,14 +116,7 @@ void write_png16_linear(const std::string& path, const Image& img) {
   std::vector<uint16_t> buf(img.rgb.size());
   for (size_t i = 0; i < buf.size(); ++i)
     buf[i] = static_cast<uint16_t>(std::lround(65535 * std::clamp(std::isnan(img.rgb[i]) ? 0.f : img.rgb[i], 0.f, 1.f)));
-  write_atomic(path, [&](const std::string& tmp) {
-    png_image p{};
-    p.version = PNG_IMAGE_VERSION;
-    p.width = img.width, p.height = img.height;
-    p.format = PNG_FORMAT_LINEAR_RGB;
-    if (!png_image_write_to_file(&p, tmp.c_str(), 0, buf.data(), 0, nullptr))
-      throw Error(path, "", std::string("cannot write PNG: ") + p.message);
-  });
+  write_bytes(path, png_bytes(path, img.width, img.height, PNG_FORMAT_LINEAR_RGB, buf.data()));
 }
 
 }  // namespace rf

@@ -130,9 +130,10 @@ void download(Session& s, const std::string& folder, const std::string& name, co
   s.check(retry_busy([&] { return gp_camera_file_get(s.cam(), folder.c_str(), name.c_str(), GP_FILE_TYPE_NORMAL, file, s.ctx()); },
                      5, 200),
           "cannot download " + folder + "/" + name);
-  write_atomic(dest, [&](const std::string& tmp) {
-    if (gp_file_save(file, tmp.c_str()) < GP_OK) throw Error(dest, "", "cannot write the downloaded file");
-  });
+  const char* data = nullptr;
+  unsigned long size = 0;
+  s.check(gp_file_get_data_and_size(file, &data, &size), "cannot read the downloaded " + folder + "/" + name);
+  write_bytes(dest, std::string(data, size));
 }
 
 std::pair<std::string, std::string> split_path(const std::string& p) {

@@ -23,11 +23,13 @@ int main(int argc, char** argv) {
     const rf::DirectionSet set = rf::read_set(set_path);
     rf::json imgs = rf::json::array();
     int width = 0, height = 0;
+    // an image already there is kept if it is complete and of the source's size (a first source image tells it)
+    const rf::Image first = rf::read_source_image(src, 0);
     for (size_t i = 0; i < set.ids.size(); ++i) {
       if (id >= 0 && set.ids[i] != id) continue;
       const int k = rf::nearest(src, set.dirs[i]);
       const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
-      if (!rf::file_exists(path)) {
+      if (!rf::keep_existing_image(tool.name(), path, first.width, first.height)) {
         rf::Image img = rf::read_source_image(src, k);
         width = img.width, height = img.height;
         img.attrs["id"] = std::to_string(set.ids[i]);

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
             char name[96];
             std::snprintf(name, sizeof name, "/h%zu-p%03.0f-t%03.0f.exr", h, p, t);
             const std::string file = out_dir + name;
-            if (!rf::file_exists(file)) rf::write_exr(file, rf::fisheye_photo(st, static_cast<int>(h), p, t, size), rf::PixelFormat::half);
+            if (!rf::keep_existing_image(tool.name(), file, size, size)) rf::write_exr(file, rf::fisheye_photo(st, static_cast<int>(h), p, t, size), rf::PixelFormat::half);
             list.push_back({{"head", h}, {"pan_deg", p}, {"tilt_deg", t}, {"file", file}});
           }
       rf::json heads = rf::json::array();

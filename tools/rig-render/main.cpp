@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     rf::json imgs = rf::json::array();
     for (size_t i = 0; i < set.ids.size(); ++i) {
       const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
-      if (!rf::file_exists(path)) rf::with_file(set_path, [&] { render_one(set.dirs[i], set.ids[i], path, spec_of(i)); });
+      if (!rf::keep_existing_image(tool.name(), path, opt.width, opt.height))
+        rf::with_file(set_path, [&] { render_one(set.dirs[i], set.ids[i], path, spec_of(i)); });
       imgs.push_back({{"id", set.ids[i]}, {"file", path}, {"theta_rad", rf::theta_of(set.dirs[i])},
                       {"phi_rad", rf::phi_of(set.dirs[i])}});
       if (per_direction) imgs.back()["kernel"] = spec_of(i);

@@ -15,11 +15,7 @@
 namespace {
 
 void write_floats(const std::string& path, const std::vector<float>& v) {
-  rf::write_atomic(path, [&](const std::string& tmp) {
-    std::ofstream f(tmp, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(float)));
-    if (!f) throw rf::Error(path, "", "cannot write");
-  });
+  rf::write_bytes(path, std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float)));
 }
 
 // Averages f x f blocks (the last partial ones dropped).

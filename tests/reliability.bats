@@ -1,0 +1,74 @@
+#!/usr/bin/env bats
+# Nothing lost, nothing silently wrong: a full disk, concurrent runs, outputs on failure. A full disk is simulated
+# without root by a file-size limit (ulimit -f, in 1 KiB blocks, with SIGXFSZ ignored): every write past it fails
+# as a write to a full disk does, with EFBIG in place of ENOSPC.
+bats_require_minimum_version 1.5.0
+load helpers
+
+field() {  # 20 directions of the bottle at 20x20 (each EXR about 1.2 KB), triangulated, weights for studio
+  fixed-pattern -n 20 --seed 1 -o set.json
+  mkdir -p img
+  rig-render --scene bottle --set set.json --out-dir img --width 20 --height 20 -q
+  triangulate set.json -o tri.json
+  weights tri.json --map "$MAP" -q -o w.json
+}
+
+full_disk() {  # KiB command...: the command with files limited to KiB
+  run --separate-stderr bash -c 'trap "" XFSZ; ulimit -f "$1"; shift; "$@"' _ "$@"
+}
+
+@test "a full disk: every kind of output fails with one line and leaves the old file as it was" {
+  field
+  relight w.json --images img -q -o out.exr        # 2.0 KB
+  cp out.exr keep.exr; cp w.json keep.json
+  full_disk 1 relight w.json --images img -q -o out.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error relight out.exr "cannot write"
+  cmp out.exr keep.exr
+  full_disk 1 weights tri.json --map "$MAP" --scale 2 -q -o w.json   # about 3 KB of JSON
+  [ "$status" -eq 1 ]
+  assert_one_line_error weights w.json "cannot write"
+  cmp w.json keep.json
+  # no temporary left behind
+  [ -z "$(find . -name '.*.tmp.*')" ]
+}
+
+@test "a full disk during a capture leaves no image that a re-run would take for captured" {
+  fixed-pattern -n 6 --seed 2 -o set.json
+  mkdir img
+  full_disk 1 rig-render --scene bottle --set set.json --out-dir img --width 20 --height 20 -q
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *"cannot write"* ]]
+  for f in img/*.exr; do [ -e "$f" ] || continue; exr-rel "$f" "$f" -1 1e30 >/dev/null; done  # what is there reads
+  # the re-run with room renders what is missing and every image reads back
+  rig-render --scene bottle --set set.json --out-dir img --width 20 --height 20 -q
+  [ "$(ls img/*.exr | wc -l)" -eq 6 ]
+  for f in img/*.exr; do exr-rel "$f" "$f" -1 1e30 >/dev/null; done
+}
+
+@test "an image already there that is cut short or of another size is captured again, saying so" {
+  fixed-pattern -n 6 --seed 2 -o set.json
+  mkdir img
+  rig-render --scene bottle --set set.json --out-dir img --width 20 --height 20 -q
+  cp img/1.exr good.exr
+  head -c $(($(stat -c %s good.exr) - 100)) good.exr > img/1.exr                # cut short
+  rig-render --scene bottle --theta-deg 10 --width 16 --height 16 -o img/2.exr -q  # another size
+  : > img/3.exr                                                                  # empty
+  run --separate-stderr rig-render --scene bottle --set set.json --out-dir img --width 20 --height 20 -q
+  [ "$status" -eq 0 ]
+  [[ "$stderr" == *"rig-render: img/1.exr: is cut short"*"; captured again"* ]]
+  [[ "$stderr" == *"rig-render: img/2.exr: is 16x16, not 20x20; captured again"* ]]
+  [[ "$stderr" == *"rig-render: img/3.exr: is not a readable OpenEXR image; captured again"* ]]
+  [ "$(printf '%s\n' "$stderr" | grep -c .)" -eq 3 ]
+  cmp img/1.exr good.exr                       # the same render again, byte for byte
+  exr-rel img/2.exr img/1.exr -1 1e30 >/dev/null  # 20x20 now (exr-rel refuses images of different sizes)
+  # replay: the same check against the source's image size
+  mkdir -p src && mv img src/images && cp set.json src/set.json
+  mkdir out
+  replay src --set set.json --out-dir out
+  head -c $(($(stat -c %s out/4.exr) - 100)) out/4.exr > cut.exr && mv cut.exr out/4.exr
+  run --separate-stderr replay src --set set.json --out-dir out
+  [ "$status" -eq 0 ]
+  [ "$stderr" = "replay: out/4.exr: is cut short (not all its pixels are there); captured again" ]
+  exr-rel out/4.exr src/images/4.exr 1e-6 1e30 | jq -e ".worst < 1e-6" >/dev/null  # the source image again
+}
