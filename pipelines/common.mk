@@ -134,6 +134,8 @@ $(error $(SESSION_JSON): the session was started with $(session_diff); use anoth
 endif
 endif
 
+# Written under a lock (two makes may start a new session at once); precious, so that a make stopped by it does not
+# delete the settings the other one wrote.
+.PRECIOUS: $(SESSION_JSON)
 $(SESSION_JSON):
-	@mkdir -p $(@D)
-	jq -n --arg pipeline $(PIPELINE) --argjson p '$(session_params)' '{schema: "rf/session/1", pipeline: $$pipeline, parameters: $$p}' > $@.tmp && mv $@.tmp $@
+	$(RF_ROOT)/pipelines/session-settings $(SESSION) $(PIPELINE) '$(session_params)'

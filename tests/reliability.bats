@@ -72,3 +72,34 @@ full_disk() {  # KiB command...: the command with files limited to KiB
   [ "$stderr" = "replay: out/4.exr: is cut short (not all its pixels are there); captured again" ]
   exr-rel out/4.exr src/images/4.exr 1e-6 1e30 | jq -e ".worst < 1e-6" >/dev/null  # the source image again
 }
+
+fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16 HEIGHT=16 REF_N=40 N=20 "$@"; }
+
+@test "two makes started together on a new session: one settings record, and other settings are refused" {
+  # the same settings: both finish, the session has its settings record, and no temporary is left
+  for k in 1 2 3; do
+    rm -rf s; fixed_mk SESSION=s s/session.json & fixed_mk SESSION=s s/session.json & wait
+    [ -s s/session.json ]
+    jq -e '.parameters.N == "20"' s/session.json >/dev/null
+    [ -z "$(find s -name '.*.tmp.*')" ]
+  done
+  # other settings at once: one of them stops with one line, and the record the other wrote stays
+  for k in 1 2 3; do
+    rm -rf s
+    (set +e; fixed_mk SESSION=s s/session.json 2>e1; echo $? > r1) &
+    (set +e; fixed_mk SESSION=s N=30 s/session.json 2>e2; echo $? > r2) &
+    wait
+    [ -s s/session.json ]
+    n=$(jq -r .parameters.N s/session.json)
+    if [ "$n" = 20 ]; then loser=2; else loser=1; [ "$n" = 30 ]; fi
+    [ "$(cat r$loser)" -ne 0 ]
+    [ "$(cat r$((3 - loser)))" -eq 0 ]
+    grep -q "session.json: the session was started with N=$n" e$loser
+  done
+  # and a later make with other settings is refused before any rule runs, the record untouched
+  cp s/session.json keep.json
+  run fixed_mk SESSION=s N=$((50 - n)) all
+  [ "$status" -ne 0 ]
+  [[ "$output" == *"the session was started with N=$n"* ]]
+  cmp s/session.json keep.json
+}
