@@ -103,3 +103,21 @@ fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16
   [[ "$output" == *"the session was started with N=$n"* ]]
   cmp s/session.json keep.json
 }
+
+@test "refine-next with an output it cannot write changes none of its outputs" {
+  field
+  refine-next set.json --tri tri.json --images img -m 4 --errors e.json --inner i.json -o next.json
+  cp e.json e0.json; cp i.json i0.json; cp next.json n0.json
+  for bad in nowhere/next.json img; do
+    run --separate-stderr refine-next set.json --tri tri.json --images img -m 5 --errors e.json --inner i.json -o "$bad"
+    [ "$status" -eq 1 ]
+    [ "$(printf '%s\n' "$stderr" | grep -c .)" -eq 1 ]
+    [[ "$stderr" == "refine-next: $bad: "* ]]
+    cmp e.json e0.json; cmp i.json i0.json; cmp next.json n0.json
+  done
+  # a disk that fills while the three are written: none of them changes either
+  full_disk 2 refine-next set.json --tri tri.json --images img -m 5 --errors e.json --inner i.json -o next.json
+  [ "$status" -eq 1 ]
+  cmp e.json e0.json; cmp i.json i0.json; cmp next.json n0.json
+  [ -z "$(find . -name '.*.tmp.*')" ]
+}

@@ -55,7 +55,8 @@ std::string read_text(const std::string& path) {
 }
 
 namespace {
-void write_atomic_impl(const std::string& path, const std::function<void(const std::string&)>& write, bool may_be_empty) {
+// A new empty temporary beside path (".NAME.tmp.XXXXXX", mode 0644).
+std::string make_temp(const std::string& path) {
   const std::string dir = parent_dir(path);
   const std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
   std::string tmpl = dir + "/." + base + ".tmp.XXXXXX";
@@ -63,7 +64,12 @@ void write_atomic_impl(const std::string& path, const std::function<void(const s
   if (fd < 0) throw Error(path, "", "cannot create a temporary file in " + dir + ": " + errno_text());
   ::fchmod(fd, 0644);
   ::close(fd);
-  const std::string tmp = tmpl;
+  return tmpl;
+}
+
+void write_atomic_impl(const std::string& path, const std::function<void(const std::string&)>& write, bool may_be_empty) {
+  const std::string dir = parent_dir(path);
+  const std::string tmp = make_temp(path);
   try {
     write(tmp);
     struct stat st;
@@ -83,26 +89,65 @@ void write_atomic(const std::string& path, const std::function<void(const std::s
   write_atomic_impl(path, write, false);
 }
 
+namespace {
+// The bytes into an existing temporary, every write and the close checked; errors name `path`.
+void write_fd(const std::string& tmp, const std::string& path, const std::string& bytes) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) throw Error(path, "", "cannot write: " + errno_text());
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t k = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) {
+      const std::string why = k < 0 ? errno_text() : "no progress";
+      ::close(fd);
+      throw Error(path, "", "cannot write: " + why);
+    }
+    done += static_cast<size_t>(k);
+  }
+  if (::close(fd) != 0) throw Error(path, "", "cannot write: " + errno_text());
+}
+}  // namespace
+
 void write_bytes(const std::string& path, const std::string& bytes) {
-  write_atomic_impl(
-      path,
-      [&](const std::string& tmp) {
-        const int fd = ::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-        if (fd < 0) throw Error(path, "", "cannot write: " + errno_text());
-        size_t done = 0;
-        while (done < bytes.size()) {
-          const ssize_t k = ::write(fd, bytes.data() + done, bytes.size() - done);
-          if (k < 0 && errno == EINTR) continue;
-          if (k <= 0) {
-            const std::string why = k < 0 ? errno_text() : "no progress";
-            ::close(fd);
-            throw Error(path, "", "cannot write: " + why);
-          }
-          done += static_cast<size_t>(k);
-        }
-        if (::close(fd) != 0) throw Error(path, "", "cannot write: " + errno_text());
-      },
-      true);
+  write_atomic_impl(path, [&](const std::string& tmp) { write_fd(tmp, path, bytes); }, true);
+}
+
+void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> tmps;
+  auto remove_tmps = [&](size_t from) {
+    for (size_t i = from; i < tmps.size(); ++i) ::unlink(tmps[i].c_str());
+  };
+  try {
+    for (const auto& [path, bytes] : files) {
+      if (path == "-") {
+        tmps.emplace_back();
+        continue;
+      }
+      struct stat st;
+      if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw Error(path, "", "is a folder, expected a file");
+      tmps.push_back(make_temp(path));
+      write_fd(tmps.back(), path, bytes);
+      fsync_path(tmps.back(), O_RDWR);
+    }
+  } catch (...) {
+    remove_tmps(0);
+    throw;
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (files[i].first == "-") continue;
+    if (::rename(tmps[i].c_str(), files[i].first.c_str()) != 0) {
+      const std::string why = errno_text();
+      remove_tmps(i);
+      throw Error(files[i].first, "", "cannot rename into place: " + why);
+    }
+    fsync_path(parent_dir(files[i].first), O_RDONLY);
+  }
+  for (const auto& [path, bytes] : files)
+    if (path == "-") {
+      std::cout << bytes << std::flush;
+      if (!std::cout) throw Error("-", "", "cannot write to standard output");
+    }
 }
 
 void write_text(const std::string& path, const std::string& text) {

@@ -2,6 +2,8 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rf {
 
@@ -17,6 +19,11 @@ void write_atomic(const std::string& path, const std::function<void(const std::s
 // Bytes to a file through write_atomic, every write and the close checked: a full disk is an error naming the file,
 // never a short or empty file in place of the old one. Every output the project encodes itself goes this way.
 void write_bytes(const std::string& path, const std::string& bytes);
+
+// Several outputs of one step, all or none: each (path, bytes) is written to its temporary and fsynced first; only
+// when every one is written are they renamed into place, in the order given (put the step's make target last). A
+// failure before the renames leaves every target as it was. "-" as a path writes to standard output, after the rest.
+void write_all(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Text output: "-" writes to standard output, anything else goes through write_bytes.
 void write_text(const std::string& path, const std::string& text);

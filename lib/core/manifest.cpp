@@ -110,9 +110,13 @@ json read_manifest(const std::string& path, const std::vector<std::string>& kind
   throw Error(path, "schema", "is \"" + id + "\"; expected " + accepted);
 }
 
-void write_manifest(const std::string& path, const json& doc, const std::string& kind) {
+std::string manifest_text(const std::string& path, const json& doc, const std::string& kind) {
   with_file(path, [&] { validate(doc, kind); });
-  write_text(path, doc.dump(1) + "\n");
+  return doc.dump(1) + "\n";
+}
+
+void write_manifest(const std::string& path, const json& doc, const std::string& kind) {
+  write_text(path, manifest_text(path, doc, kind));
 }
 
 json producer(const std::string& tool, const std::vector<std::string>& args, const std::vector<std::string>& inputs) {

@@ -29,6 +29,8 @@ inline json read_manifest(const std::string& path, const std::string& kind) {
 
 // Validates and writes atomically ("-" = stdout), one value per line of indentation 1, newline at the end.
 void write_manifest(const std::string& path, const json& doc, const std::string& kind);
+// The text write_manifest writes (validated against kind; errors name path), for write_all.
+std::string manifest_text(const std::string& path, const json& doc, const std::string& kind);
 
 // The "producer" record every output manifest carries: tool, version, arguments, input files.
 json producer(const std::string& tool, const std::vector<std::string>& args, const std::vector<std::string>& inputs);

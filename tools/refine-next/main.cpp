@@ -68,12 +68,13 @@ int main(int argc, char** argv) {
       rf::json next = set_doc;
       next["iteration"] = set.iteration + 1;
       next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
-      rf::write_manifest(errors_path, {{"schema", rf::schema_id("errors")}, {"set", set_path}, {"triangulation", tri_path},
-                                       {"iteration", set.iteration}, {"directions", rf::json::array()},
-                                       {"triangles", rf::json::array()}, {"inserted", rf::json::array()},
-                                       {"skipped", rf::json::array()}, {"total_error", 0}, {"total_norm2", 0},
-                                       {"stop", set_doc["stopped"]}}, "errors");
-      rf::write_manifest(out, next, "set");
+      const rf::json errors{{"schema", rf::schema_id("errors")}, {"set", set_path}, {"triangulation", tri_path},
+                            {"iteration", set.iteration}, {"directions", rf::json::array()},
+                            {"triangles", rf::json::array()}, {"inserted", rf::json::array()},
+                            {"skipped", rf::json::array()}, {"total_error", 0}, {"total_norm2", 0},
+                            {"stop", set_doc["stopped"]}};
+      rf::write_all({{errors_path, rf::manifest_text(errors_path, errors, "errors")},
+                     {out, rf::manifest_text(out, next, "set")}});
       return;
     }
     const rf::Triangulation tri = rf::read_tri(tri_path);
@@ -140,8 +141,9 @@ int main(int argc, char** argv) {
                     {"pairs_computed", r.pairs_computed}, {"pairs_reused", r.pairs_reused},
                     {"images_read", r.images_read}, {"images_from_cache", r.images_from_cache}};
     errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
-    rf::write_manifest(errors_path, errors, "errors");
-    if (!inner_out.empty()) rf::write_manifest(inner_out, rf::inner_to_json(inner, config), "inner");
+    // all three or none: errors and inner products first, the next set (the make target) last
+    std::vector<std::pair<std::string, std::string>> files{{errors_path, rf::manifest_text(errors_path, errors, "errors")}};
+    if (!inner_out.empty()) files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::inner_to_json(inner, config), "inner"));
     rf::json next = rf::set_to_json(r.next);
     next["refinement"] = {{"error", rf::error_measure_name(opt.measure)}, {"total_error", r.total_error},
                           {"plateau_count", r.plateau_count}};
@@ -150,6 +152,7 @@ int main(int argc, char** argv) {
                                      {"rotate_rad", light_rotate_deg * M_PI / 180}};
     if (!r.stop.empty()) next["stopped"] = r.stop;
     next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
-    rf::write_manifest(out, next, "set");
+    files.emplace_back(out, rf::manifest_text(out, next, "set"));
+    rf::write_all(files);
   });
 }
