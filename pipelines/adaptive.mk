@@ -25,6 +25,13 @@ refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(abspath $(MAP)) --light
 it = $(shell printf %03d $(1))
 ITERS := $(shell seq 0 $(ITERATIONS))
 LAST := $(call it,$(ITERATIONS))
+# ITERATIONS may grow (the session goes on from its last set) but not shrink: the session's renders and evaluations
+# are of its last iteration, and would be printed beside the smaller count.
+RUN_SETS := $(sort $(wildcard $(SESSION)/iter/[0-9][0-9][0-9]/set.json))
+RUN_LAST := $(patsubst 0%,%,$(patsubst 0%,%,$(notdir $(patsubst %/set.json,%,$(lastword $(RUN_SETS))))))
+ifneq ($(wildcard $(SESSION)/iter/$(call it,$(words $(ITERS)))/set.json),)
+$(error $(lastword $(RUN_SETS)): the session has run $(RUN_LAST) iterations; use ITERATIONS=$(RUN_LAST) or more, or another SESSION)
+endif
 FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json

@@ -121,3 +121,17 @@ fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16
   cmp e.json e0.json; cmp i.json i0.json; cmp next.json n0.json
   [ -z "$(find . -name '.*.tmp.*')" ]
 }
+
+@test "an adaptive session re-run with fewer ITERATIONS is refused; with as many or more it goes on" {
+  adaptive_mk() { make --no-print-directory -s -f "$ROOT/pipelines/adaptive.mk" WIDTH=16 HEIGHT=16 REF_N=40 N0=20 M=4 "$@"; }
+  adaptive_mk SESSION=a ITERATIONS=2 summary > first.txt
+  grep -q "^adaptive   28 directions after 2 iterations" first.txt
+  run --separate-stderr adaptive_mk SESSION=a ITERATIONS=1 summary
+  [ "$status" -ne 0 ]
+  [ "$output" = "" ]
+  [[ "$stderr" == *"a/iter/002/set.json: the session has run 2 iterations; use ITERATIONS=2 or more, or another SESSION"* ]]
+  [ "$(printf '%s\n' "$stderr" | grep -c .)" -eq 1 ]
+  adaptive_mk SESSION=a ITERATIONS=2 summary > again.txt
+  cmp first.txt again.txt
+  adaptive_mk SESSION=a ITERATIONS=3 summary | grep -q "^adaptive   32 directions after 3 iterations"
+}
