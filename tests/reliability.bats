@@ -135,3 +135,38 @@ fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16
   cmp first.txt again.txt
   adaptive_mk SESSION=a ITERATIONS=3 summary | grep -q "^adaptive   32 directions after 3 iterations"
 }
+
+@test "numbers: NaN and infinite options are usage errors, out-of-range ones too, and no output holds a non-finite number" {
+  field
+  for args in "weights tri.json --map $MAP --scale nan" "weights tri.json --map $MAP --rotate-deg inf" \
+              "weights tri.json --at-deg nan,0" "weights tri.json --map $MAP --projection fisheye --fisheye-radius 0" \
+              "weights tri.json --map $MAP --projection fisheye --fisheye-radius -5" \
+              "triangulate set.json --min-separation-deg nan" "relight tri.json --sequence-deg nan,0,360,10 --out-dir f" \
+              "refine-next set.json --tri tri.json --images img --errors e.json --tolerance nan" \
+              "two-level select set.json --tri tri.json --threshold-deg -1" \
+              "kernel-spectrum --image img/0.exr --projection fisheye --fisheye-radius 0"; do
+    run --separate-stderr $args -o out.json
+    [ "$status" -eq 2 ] || { echo "$args: exit $status"; false; }
+    [ "$(printf '%s\n' "$stderr" | grep -c .)" -eq 1 ] || { echo "$args: $stderr"; false; }
+    [ ! -e out.json ]
+  done
+  # finite options whose results overflow: the output is refused, naming the field
+  run --separate-stderr weights tri.json --map "$MAP" --scale 1e308 -q -o out.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == "weights: out.json: /"*": is not a finite number"* ]]
+  [ ! -e out.json ]
+  jq '.weights[0].k = [1e308, 1e308, 1e308] | .weights[1].k = [1e308, 1e308, 1e308]' w.json > big.json
+  run --separate-stderr relight big.json --images img -o out.exr
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == "relight: out.exr: pixel ("*"is infinite"* ]]
+  [ ! -e out.exr ]
+  # frame sequences: too many frames, an infinite end, a decreasing range
+  for s in 50,0,360,1e-9 50,360,0,10; do
+    run --separate-stderr relight tri.json --images img --sequence-deg "$s" --out-dir f
+    [ "$status" -eq 1 ]
+    [[ "$stderr" == "relight: --sequence-deg: "* ]]
+  done
+  run relight tri.json --images img --sequence-deg 50,0,inf,1 --out-dir f
+  [ "$status" -eq 2 ]
+  [ ! -e f ] || [ -z "$(ls f)" ]
+}

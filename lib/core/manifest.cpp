@@ -1,5 +1,7 @@
 #include "core/manifest.hpp"
 
+#include <cmath>
+
 #include <unistd.h>
 
 #include <map>
@@ -110,7 +112,23 @@ json read_manifest(const std::string& path, const std::vector<std::string>& kind
   throw Error(path, "schema", "is \"" + id + "\"; expected " + accepted);
 }
 
+namespace {
+// The first number in doc that is NaN or infinite (JSON has none: it would be written as null), as a JSON pointer.
+std::string non_finite_at(const json& doc, const std::string& at) {
+  if (doc.is_number_float() && !std::isfinite(doc.get<double>())) return at.empty() ? "/" : at;
+  if (doc.is_object())
+    for (auto it = doc.begin(); it != doc.end(); ++it)
+      if (std::string p = non_finite_at(it.value(), at + "/" + it.key()); !p.empty()) return p;
+  if (doc.is_array())
+    for (size_t i = 0; i < doc.size(); ++i)
+      if (std::string p = non_finite_at(doc[i], at + "/" + std::to_string(i)); !p.empty()) return p;
+  return "";
+}
+}  // namespace
+
 std::string manifest_text(const std::string& path, const json& doc, const std::string& kind) {
+  if (const std::string at = non_finite_at(doc, ""); !at.empty())
+    throw Error(path, at, "is not a finite number (an input or option out of range?); nothing written");
   with_file(path, [&] { validate(doc, kind); });
   return doc.dump(1) + "\n";
 }

@@ -1,5 +1,9 @@
 #include "core/tool.hpp"
 
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
 #include <omp.h>
 
 #include <iostream>
@@ -35,6 +39,29 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
     std::cerr << name_ << ": " << e.what() << " (see " << name_ << " --help)\n";
     return 2;
   }
+  // No option takes NaN or an infinity (CLI11's ranges let NaN through): every value that reads as a number is finite.
+  std::function<std::string(const CLI::App&)> non_finite = [&](const CLI::App& a) -> std::string {
+    for (const CLI::Option* o : a.get_options())
+      for (const std::string& r : o->results()) {
+        std::stringstream parts(r);
+        std::string t;
+        while (std::getline(parts, t, ',')) {
+          char* end = nullptr;
+          const double v = std::strtod(t.c_str(), &end);
+          if (!t.empty() && end && *end == '\0' && !std::isfinite(v))
+            return o->get_name() + ": " + t + " is not a finite number";
+        }
+      }
+    for (const CLI::App* sub : a.get_subcommands({})) {
+      const std::string m = non_finite(*sub);
+      if (!m.empty()) return m;
+    }
+    return "";
+  };
+  if (const std::string m = non_finite(app); !m.empty()) {
+    std::cerr << name_ << ": " << m << " (see " << name_ << " --help)\n";
+    return 2;
+  }
   omp_set_num_threads(thread_count());
   try {
     body();
@@ -43,6 +70,26 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
     return 1;
   }
   return 0;
+}
+
+CLI::Validator positive() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        return end && *end == '\0' && !s.empty() && v > 0 ? "" : "Value " + s + " is not a number above 0";
+      },
+      "POSITIVE");
+}
+
+CLI::Validator non_negative() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        return end && *end == '\0' && !s.empty() && v >= 0 ? "" : "Value " + s + " is not a number of 0 or more";
+      },
+      "NON-NEGATIVE");
 }
 
 int thread_count() {

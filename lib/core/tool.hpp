@@ -23,6 +23,10 @@ class Tool {
   std::vector<std::string> args_;
 };
 
+// An option check: a number above 0 (CLI11's PositiveNumber names the largest double in its message).
+CLI::Validator positive();
+CLI::Validator non_negative();  // a number of 0 or more
+
 // Number of worker threads: $RF_THREADS if set, else the hardware's.
 int thread_count();
 

@@ -22,12 +22,12 @@ int main(int argc, char** argv) {
   tool.app.add_option("--max-iterations", max_iterations, "--calibrate: Robertson updates at most")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   tool.app.add_option("--tolerance", tolerance, "--calibrate: converged when an update changes the response by "
-                                                "less than this (f^-1(128) = 1)")->capture_default_str();
+                                                "less than this (f^-1(128) = 1)")->check(rf::positive())->capture_default_str();
   tool.app.add_option("--smoothness", smoothness, "--calibrate: weight of the response's squared second "
                                                   "differences, in pixels (0: Robertson's update alone)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(rf::non_negative())->capture_default_str();
   tool.app.add_option("--scale", scale, "divide the merged image by this (the calibration's brightness factor)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(rf::positive())->capture_default_str();
   tool.app.add_option("-o,--output", out, "merged image (OpenEXR), or with --calibrate the response (- = stdout)")
       ->required();
   // the merged image's record and output, for both kinds of frames

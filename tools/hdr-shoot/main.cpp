@@ -31,15 +31,15 @@ int main(int argc, char** argv) {
       ->delimiter(',')->capture_default_str();
   tool.app.add_option("--min-exposure-ms", min_exposure_ms, "while the shortest frame still saturates somewhere, "
                       "add one a quarter as long, down to this (the shortest given: never add)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(rf::positive())->capture_default_str();
   tool.app.add_option("--width", req.width, "sim: pixels")->check(CLI::Range(1, 16384))->capture_default_str();
   tool.app.add_option("--height", req.height, "sim: pixels")->check(CLI::Range(1, 16384))->capture_default_str();
   tool.app.add_option("--gain", req.camera.gain, "sim: exposure per unit radiance and second (1 = white)")
       ->capture_default_str();
   tool.app.add_option("--full-well", req.camera.full_well, "sim: photo-electrons at white (shot noise; 0: no noise)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(rf::non_negative())->capture_default_str();
   tool.app.add_option("--read-noise", req.camera.read_noise, "sim: read noise, electrons")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(rf::non_negative())->capture_default_str();
   tool.app.add_option("--seed", req.camera.seed, "sim: noise seed")->capture_default_str();
   tool.app.add_option("--rig", req.rig, "sim: light the scene as the DMX side left the virtual rig (rf/rig/1) ...");
   tool.app.add_option("--rig-state", req.rig_state, "... in this state (rf/rig-state/1, written by dmx-aim)");

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
                                                 "where phi is arc length)")->check(CLI::Range(1.0, 179.0))
       ->capture_default_str();
   tool.app.add_option("--fisheye-radius", radius, "--image fisheye: pixels from the centre to 90 degrees (default: half "
-                                                  "the shorter side; rig-calibrate's photographs: 0.4 x their size)");
+                                                  "the shorter side; rig-calibrate's photographs: 0.4 x their size)")
+      ->check(rf::positive());
   tool.app.add_option("--threshold", threshold, "--image: texels above this fraction of the brightest find the "
                                                 "centre")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   tool.app.add_option("--samples", samples, "azimuths sampled (the paper: 1440)")->check(CLI::Range(16, 1 << 20))

@@ -30,9 +30,9 @@ int main(int argc, char** argv) {
   tool.app.add_option("--cache", cache_path, "inner products of the previous iteration (reused when present)");
   tool.app.add_option("-m", opt.m, "directions added per iteration")->capture_default_str()->check(CLI::Range(1, 100000));
   tool.app.add_option("--min-radius-deg", min_radius_deg, "do not refine triangles with a smaller circumradius")
-      ->capture_default_str();
+      ->check(CLI::Range(0.0, 90.0))->capture_default_str();
   tool.app.add_option("--tolerance", opt.tolerance, "triangles whose relative error is below this are done")
-      ->capture_default_str();
+      ->check(rf::non_negative())->capture_default_str();
   tool.app.add_option("--budget", opt.budget, "images at most (0: no limit)")->capture_default_str();
   tool.app.add_option("--plateau", opt.plateau, "stop when the total error falls by less than this fraction ...")
       ->capture_default_str();

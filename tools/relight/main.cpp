@@ -1,6 +1,7 @@
 // relight: the field in a target light, I = sum_i k_i I_i (paper Eq. 4); or a point light turning about the
 // vertical axis (Fig. 4), one numbered EXR per step.
 #include <cmath>
+#include <sstream>
 #include <cstdio>
 
 #include "core/error.hpp"
@@ -42,15 +43,20 @@ int main(int argc, char** argv) {
         rf::Progress p(tool.name(), "images", terms.size(), quiet);
         img = rf::weighted_sum(terms, threads, [&](size_t done, size_t) { p.update(done); });
       }
+      rf::check_finite(img, out);  // a weight that overflows the pixels (valid JSON, 1e308) is not an image
       rf::write_exr(out, img, format);
       return;
     }
     if (seq.size() != 4 || out_dir.empty()) throw rf::Error("", "", "a triangulation needs --sequence-deg and --out-dir");
     if (!(seq[3] > 0)) throw rf::Error("", "--sequence-deg", "the step must be positive");
+    if (!(seq[2] >= seq[1])) throw rf::Error("", "--sequence-deg", "PHI_TO is below PHI_FROM; give them in increasing order");
+    const double count = std::floor((seq[2] - seq[1]) / seq[3] + 1e-9) + 1;
+    if (!(count <= 100000))
+      throw rf::Error("", "--sequence-deg", "makes " + (std::ostringstream() << count).str() + " frames; at most 100000 (a larger STEP?)");
     const rf::Triangulation t = rf::read_tri(in);
     const rf::Locator loc(t);
     const rf::Scheme scheme = rf::parse_scheme(scheme_s);
-    const int frames = static_cast<int>(std::floor((seq[2] - seq[1]) / seq[3] + 1e-9)) + 1;
+    const int frames = static_cast<int>(count);
     rf::Progress progress(tool.name(), "frames", frames, quiet);
     for (int f = 0; f < frames; ++f) {
       const rf::Vec3 d = rf::dir_from_theta_phi(seq[0] * M_PI / 180, (seq[1] + f * seq[3]) * M_PI / 180);
@@ -60,7 +66,9 @@ int main(int argc, char** argv) {
         if (l.v[c] >= 0) terms.push_back({rf::image_path(images, t.ids[l.v[c]]), {l.w[c], l.w[c], l.w[c]}});
       char name[32];
       std::snprintf(name, sizeof name, "/frame_%04d.exr", f);
-      rf::write_exr(out_dir + name, rf::weighted_sum(terms, threads), format);
+      const rf::Image frame = rf::weighted_sum(terms, threads);
+      rf::check_finite(frame, out_dir + name);
+      rf::write_exr(out_dir + name, frame, format);
       progress.update(f + 1);
     }
   });

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   double step = 10, threshold = 0.05, theta_deg = 0, phi_deg = 0;
   std::vector<double> pan{0, 350}, tilt{135, 265};
   int size = 192;
-  shoot->add_option("--step-deg", step, "pan and tilt step")->check(CLI::PositiveNumber)->capture_default_str();
+  shoot->add_option("--step-deg", step, "pan and tilt step")->check(rf::positive())->capture_default_str();
   shoot->add_option("--pan-deg", pan, "FROM,TO")->delimiter(',')->expected(2)->capture_default_str();
   shoot->add_option("--tilt-deg", tilt, "FROM,TO (half the tilt range points straight up)")->delimiter(',')->expected(2)
       ->capture_default_str();

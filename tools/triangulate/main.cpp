@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   tool.app.add_option("-o,--output", out, "triangulation to write (rf/tri/1), - for stdout")->capture_default_str();
   tool.app.add_option("--min-separation-deg", min_sep_deg,
                       "reject directions closer than this as near-duplicates")->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(rf::positive());
   return tool.run(argc, argv, [&] {
     const rf::DirectionSet set = rf::read_set(in);
     rf::TriangulateOptions opt;

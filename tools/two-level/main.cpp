@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   sel->add_option("--rule", rule, "paper: S_0 directions farther than the threshold from every neighbour; density: "
                                   "any direction whose nearest neighbour is farther than the threshold")
       ->check(CLI::IsMember({"paper", "density"}))->capture_default_str();
-  sel->add_option("--threshold-deg", threshold_deg, "paper: the isolation threshold (default 9)");
+  sel->add_option("--threshold-deg", threshold_deg, "paper: the isolation threshold (default 9)")
+      ->check(CLI::Range(0.0, 180.0));
   sel->add_option("--kernels", kernels, "density: kernels narrow to wide with the largest local spacing each may "
                                         "sample, in degrees (the kernels' d50%)")->capture_default_str();
   comb->add_option("--wide", wide_path, "the directions recorded with another kernel (from select)")->required();

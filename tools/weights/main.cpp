@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   tool.app.add_option("--fisheye-centre", centre, "fisheye: centre X,Y in pixels (default: image centre)")
       ->delimiter(',')->expected(2);
   tool.app.add_option("--fisheye-radius", radius, "fisheye: pixels from the centre to 90 degrees (default: half "
-                                                  "the shorter side)");
+                                                  "the shorter side)")->check(rf::positive());
   tool.app.add_option("--scheme", scheme_s, "solid-angle (the paper's Eq. 11) or planar (exactly continuous)")
       ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
   tool.app.add_option("-o,--output", out, "manifest to write, - for stdout")->capture_default_str();
