@@ -163,10 +163,64 @@ fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16
   # frame sequences: too many frames, an infinite end, a decreasing range
   for s in 50,0,360,1e-9 50,360,0,10; do
     run --separate-stderr relight tri.json --images img --sequence-deg "$s" --out-dir f
-    [ "$status" -eq 1 ]
+    [ "$status" -eq 2 ]
     [[ "$stderr" == "relight: --sequence-deg: "* ]]
   done
   run relight tri.json --images img --sequence-deg 50,0,inf,1 --out-dir f
   [ "$status" -eq 2 ]
   [ ! -e f ] || [ -z "$(ls f)" ]
+}
+
+@test "bad data that used to pass: duplicate weights, an empty reference set, a mixed or a falling bracket" {
+  field
+  # a weights manifest listing one id twice
+  jq '.weights[1].id = .weights[0].id' w.json > twice.json
+  run --separate-stderr relight twice.json --images img -o r.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error relight twice.json "lists id $(jq '.weights[0].id' w.json) twice"
+  [ ! -e r.exr ]
+  # sse-eval against an empty reference set
+  jq '.directions = []' set.json > empty.json
+  run --separate-stderr sse-eval tri.json --images img --reference empty.json --reference-images img -o e.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error sse-eval empty.json "directions: is empty"
+  [ ! -e e.json ]
+  # a bracket: 8-bit frames, then a 16-bit PNG (linear); the other order was refused already
+  hdr-shoot --theta-deg 40 --width 16 --height 16 --out-dir b
+  to-png img/0.exr --linear16 -o b/lin.png
+  jq '.frames[1].file = "b/lin.png"' b/bracket.json > b/mixed.json
+  jq -n '{schema: "rf/response/1", inverse: [range(3) | [range(256) | pow(. / 128; 2.2)]], normalised_at: 128,
+          iterations: 0, converged: true}' > true.json
+  run --separate-stderr hdr-merge b/mixed.json --response true.json -o m.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error hdr-merge b/lin.png "16-bit (linear) PNG among 8-bit frames"
+  # responses that fall or are flat
+  jq '.inverse[1][200] = 0.5' true.json > falling.json
+  jq '.inverse = [range(3) | [range(256) | 0]]' true.json > zero.json
+  run --separate-stderr hdr-merge b/bracket.json --response falling.json -o m.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error hdr-merge falling.json "inverse[1][200]: is below code 199's"
+  run --separate-stderr hdr-merge b/bracket.json --response zero.json -o m.exr
+  [ "$status" -eq 1 ]
+  assert_one_line_error hdr-merge zero.json "inverse[0]: is flat"
+  [ ! -e m.exr ]
+  hdr-merge b/bracket.json --response true.json -o m.exr   # the good response still merges
+}
+
+@test "usage errors exit 2 and point to --help; a line break in input text stays on one line" {
+  field
+  run --separate-stderr sse-eval --render img/0.exr
+  [ "$status" -eq 2 ]
+  [ "$stderr" = "sse-eval: --render and --against go together (see sse-eval --help)" ]
+  run --separate-stderr relight w.json --images img
+  [ "$status" -eq 2 ]
+  [ "$stderr" = "relight: give -o for the relit image (see relight --help)" ]
+  hdr-shoot --theta-deg 40 --width 16 --height 16 --out-dir b1
+  hdr-shoot --theta-deg 50 --width 16 --height 16 --out-dir b2
+  run --separate-stderr hdr-merge b1/bracket.json b2/bracket.json -o m.exr
+  [ "$status" -eq 2 ]
+  [[ "$stderr" == "hdr-merge: merge one bracket at a time"*"(see hdr-merge --help)" ]]
+  run --separate-stderr relight $'a\nb.json' -o x.exr
+  [ "$status" -eq 1 ]
+  [ "$stderr" = 'relight: a\nb.json: cannot read: No such file or directory' ]
 }

@@ -2,6 +2,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace rf {
 
@@ -16,6 +17,12 @@ class Error : public std::runtime_error {
 
  private:
   std::string file_, field_, reason_;
+};
+
+// A wrong combination or value of options: the tool exits 2 and points to --help.
+class UsageError : public Error {
+ public:
+  UsageError(std::string field, std::string reason) : Error("", std::move(field), std::move(reason)) {}
 };
 
 // Runs fn; an rf::Error without a file gets `file`; another std::exception becomes an rf::Error in `file`.

@@ -21,6 +21,14 @@ Tool::Tool(std::string name, std::string description) : app(std::move(descriptio
   app.set_version_flag("--version", name_ + " (rf toolkit) " RF_VERSION);
 }
 
+namespace {
+// A message is one line: line breaks that came with input text (a file name, a JSON string) are shown as \n.
+std::string one_line(std::string s) {
+  for (size_t p = 0; (p = s.find_first_of("\r\n", p)) != std::string::npos;) s.replace(p, 1, s[p] == '\n' ? "\\n" : "\\r");
+  return s;
+}
+}  // namespace
+
 int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   for (int i = 1; i < argc; ++i) args_.emplace_back(argv[i]);
   if (argc == 1) {
@@ -65,8 +73,11 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   omp_set_num_threads(thread_count());
   try {
     body();
+  } catch (const UsageError& e) {
+    std::cerr << (name_ + ": " + one_line(e.what()) + " (see " + name_ + " --help)\n") << std::flush;
+    return 2;
   } catch (const std::exception& e) {
-    std::cerr << (name_ + ": " + e.what() + "\n") << std::flush;
+    std::cerr << (name_ + ": " + one_line(e.what()) + "\n") << std::flush;
     return 1;
   }
   return 0;

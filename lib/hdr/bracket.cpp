@@ -45,7 +45,11 @@ Image read_linear_frame(const std::string& path, double* saturation) {
 
 Image8 read_frame(const std::string& path) {
   const std::string ext = extension(path);
-  if (ext == "png") return read_png(path);
+  if (ext == "png") {
+    if (png_is_16bit(path))
+      throw Error(path, "", "is a 16-bit (linear) PNG among 8-bit frames; a bracket is all 8-bit or all linear");
+    return read_png(path);
+  }
   if (ext == "jpg" || ext == "jpeg") return read_jpeg8(path);
   throw Error(path, "", "is not a frame hdr-merge reads (8-bit .png or .jpg; linear: 16-bit .png or .tif, .exr)");
 }
@@ -62,6 +66,15 @@ Response read_response(const std::string& path) {
   Response r;
   for (int c = 0; c < 3; ++c)
     for (int z = 0; z < kCodes; ++z) r.inv[c][z] = doc["inverse"][c][z];
+  // a response maps brighter codes to more light: never decreasing, and rising from code 0 to code 255
+  for (int c = 0; c < 3; ++c) {
+    for (int z = 1; z < kCodes; ++z)
+      if (!(r.inv[c][z] >= r.inv[c][z - 1]))
+        throw Error(path, "inverse[" + std::to_string(c) + "][" + std::to_string(z) + "]",
+                    "is below code " + std::to_string(z - 1) + "'s: a camera response never decreases (run hdr-merge --calibrate again)");
+    if (!(r.inv[c][kCodes - 1] > r.inv[c][0]))
+      throw Error(path, "inverse[" + std::to_string(c) + "]", "is flat: every code gives the same light (run hdr-merge --calibrate again)");
+  }
   return r;
 }
 

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     } else if (theta_deg >= 0) {
       d = rf::dir_from_theta_phi(theta_deg * M_PI / 180, phi_deg * M_PI / 180);
     } else {
-      throw rf::Error("", "", "give --set and --id, or --theta-deg");
+      throw rf::UsageError("", "give --set and --id, or --theta-deg");
     }
     const rf::DmxTarget target = rf::parse_dmx_target(dmx);
     const rf::Rig rig = rf::read_rig(rig_path);

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     // linear frames (16-bit PNG, OpenEXR) need no response: the estimator with f^-1 the identity
     if (!brackets[0].frames.empty() && rf::is_linear_frame(brackets[0].frames[0].file)) {
       if (calibrate) throw rf::Error(in[0], "frames", "are linear (16-bit or OpenEXR): they need no response");
-      if (in.size() != 1) throw rf::Error("", "", "merge one bracket at a time (several are for --calibrate)");
+      if (in.size() != 1) throw rf::UsageError("", "merge one bracket at a time (several are for --calibrate)");
       std::vector<rf::Image> values;
       std::vector<double> sat;
       for (const auto& f : brackets[0].frames) {
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
       rf::write_manifest(out, doc, "response");
       return;
     }
-    if (in.size() != 1) throw rf::Error("", "", "merge one bracket at a time (several are for --calibrate)");
+    if (in.size() != 1) throw rf::UsageError("", "merge one bracket at a time (several are for --calibrate)");
     const rf::Response r = response_path.empty() ? rf::linear_response() : rf::read_response(response_path);
     rf::MergeStats st;
     rf::Image img = rf::merge_robertson(frames[0], r, &st);

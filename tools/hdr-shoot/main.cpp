@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
       for (const auto& f : rf::gphoto_list(camera, list)) std::printf("%s\n", f.c_str());
       return;
     }
-    if (out_dir.empty()) throw rf::Error("", "", "give --out-dir for the frames");
+    if (out_dir.empty()) throw rf::UsageError("", "give --out-dir for the frames");
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
     if (ec) throw rf::Error(out_dir, "", "cannot create the folder: " + ec.message());
@@ -72,10 +72,10 @@ int main(int argc, char** argv) {
     } else if (!req.rig.empty() && !req.rig_state.empty()) {
       req.id = std::max(id, 0);
     } else {
-      throw rf::Error("", "", "give --set and --id, --theta-deg, or --rig and --rig-state");
+      throw rf::UsageError("", "give --set and --id, --theta-deg, or --rig and --rig-state");
     }
     for (double ms : exposures_ms) {
-      if (!(ms > 0)) throw rf::Error("", "--exposures-ms", "exposures must be positive");
+      if (!(ms > 0)) throw rf::UsageError("--exposures-ms", "exposures must be positive");
       req.exposures_s.push_back(ms / 1000);
       if (!rf::flicker_safe(ms / 1000))
         std::fprintf(stderr, "hdr-shoot: --exposures-ms: %g ms is not a multiple of 20 ms: 50 Hz mains flicker may show\n", ms);

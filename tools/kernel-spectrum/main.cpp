@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   tool.app.add_option("-o,--output", out, "spectrum (rf/spectrum/1), - for stdout")->capture_default_str();
   return tool.run(argc, argv, [&] {
-    if (kernel.empty() == image.empty()) throw rf::Error("", "", "give --kernel or --image");
+    if (kernel.empty() == image.empty()) throw rf::UsageError("", "give --kernel or --image");
     rf::json doc{{"schema", "rf/spectrum/1"}, {"samples", samples}};
     rf::Spectrum s;
     if (!kernel.empty()) {

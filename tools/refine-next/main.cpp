@@ -84,8 +84,6 @@ int main(int argc, char** argv) {
       if (ec) throw rf::Error(opt.analysis_cache, "", "cannot create the analysis cache folder: " + ec.message());
     }
     if (!light_path.empty()) {
-      if (!std::isfinite(light_rotate_deg))
-        throw rf::Error("", "--light-rotate-deg", "is not a finite number of degrees");
       if (opt.measure != rf::ErrorMeasure::loo_area2)
         throw rf::Error(light_path, "", "a target light weights loo-area2; give --error loo-area2");
       const rf::Image map = rf::read_exr(light_path);

@@ -1,6 +1,7 @@
 // relight: the field in a target light, I = sum_i k_i I_i (paper Eq. 4); or a point light turning about the
 // vertical axis (Fig. 4), one numbered EXR per step.
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <cstdio>
 
@@ -34,8 +35,12 @@ int main(int argc, char** argv) {
     std::string kind;
     const rf::json doc = rf::read_manifest(in, {"weights", "tri"}, &kind);
     if (kind == "weights") {
-      if (out.empty()) throw rf::Error("", "", "give -o for the relit image");
+      if (out.empty()) throw rf::UsageError("", "give -o for the relit image");
       std::vector<rf::WeightedImage> terms;
+      std::set<int> seen;
+      for (const auto& w : doc["weights"])
+        if (!seen.insert(w["id"].get<int>()).second)
+          throw rf::Error(in, "weights", "lists id " + std::to_string(w["id"].get<int>()) + " twice (weights writes one entry per id)");
       for (const auto& w : doc["weights"])
         terms.push_back({rf::image_path(images, w["id"].get<int>()), {w["k"][0], w["k"][1], w["k"][2]}});
       rf::Image img;
@@ -47,12 +52,12 @@ int main(int argc, char** argv) {
       rf::write_exr(out, img, format);
       return;
     }
-    if (seq.size() != 4 || out_dir.empty()) throw rf::Error("", "", "a triangulation needs --sequence-deg and --out-dir");
-    if (!(seq[3] > 0)) throw rf::Error("", "--sequence-deg", "the step must be positive");
-    if (!(seq[2] >= seq[1])) throw rf::Error("", "--sequence-deg", "PHI_TO is below PHI_FROM; give them in increasing order");
+    if (seq.size() != 4 || out_dir.empty()) throw rf::UsageError("", "a triangulation needs --sequence-deg and --out-dir");
+    if (!(seq[3] > 0)) throw rf::UsageError("--sequence-deg", "the step must be positive");
+    if (!(seq[2] >= seq[1])) throw rf::UsageError("--sequence-deg", "PHI_TO is below PHI_FROM; give them in increasing order");
     const double count = std::floor((seq[2] - seq[1]) / seq[3] + 1e-9) + 1;
     if (!(count <= 100000))
-      throw rf::Error("", "--sequence-deg", "makes " + (std::ostringstream() << count).str() + " frames; at most 100000 (a larger STEP?)");
+      throw rf::UsageError("--sequence-deg", "makes " + (std::ostringstream() << count).str() + " frames; at most 100000 (a larger STEP?)");
     const rf::Triangulation t = rf::read_tri(in);
     const rf::Locator loc(t);
     const rf::Scheme scheme = rf::parse_scheme(scheme_s);

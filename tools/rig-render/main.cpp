@@ -59,8 +59,8 @@ int main(int argc, char** argv) {
       rf::write_exr(path, img, format);
     };
     if (set_path.empty()) {
-      if (theta_deg < 0 || out.empty()) throw rf::Error("", "", "give --theta-deg and -o, or --set");
-      if (per_direction) throw rf::Error("", "--kernel", "\"set\" needs --set");
+      if (theta_deg < 0 || out.empty()) throw rf::UsageError("", "give --theta-deg and -o, or --set");
+      if (per_direction) throw rf::UsageError("--kernel", "\"set\" needs --set");
       render_one(rf::dir_from_theta_phi(theta_deg * M_PI / 180, phi_deg * M_PI / 180), -1, out, kernel_name);
       return;
     }
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         }
       throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
     }
-    if (out_dir.empty()) throw rf::Error("", "", "--set without --id needs --out-dir");
+    if (out_dir.empty()) throw rf::UsageError("", "--set without --id needs --out-dir");
     rf::Progress progress(tool.name(), "images", set.ids.size(), quiet);
     rf::json imgs = rf::json::array();
     for (size_t i = 0; i < set.ids.size(); ++i) {

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
       if (ref_ss == 0) std::fprintf(stderr, "sse-eval: the references are all black: relative error undefined\n");
     };
     if (!render.empty() || !against.empty()) {
-      if (render.empty() || against.empty()) throw rf::Error("", "", "--render and --against go together");
+      if (render.empty() || against.empty()) throw rf::UsageError("", "--render and --against go together");
       const rf::Image b = prep(against, nullptr), a = rf::crop_and_box(rf::read_field_image(render), roi, box, render);
       if (a.width != b.width || a.height != b.height) throw rf::Error(render, "", "differs in size from " + against);
       doc["mode"] = "images";
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
       rf::write_manifest(out, doc, "eval");
       return;
     }
-    if (tri_path.empty() || ref_set.empty()) throw rf::Error("", "", "give TRI and --reference (or --render and --against)");
+    if (tri_path.empty() || ref_set.empty()) throw rf::UsageError("", "give TRI and --reference (or --render and --against)");
     if (ref_images.empty()) {
       const auto slash = ref_set.find_last_of('/');
       ref_images = (slash == std::string::npos ? std::string(".") : ref_set.substr(0, slash)) + "/images";
@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
     const rf::Locator loc(t);
     const rf::Scheme scheme = rf::parse_scheme(scheme_s);
     const rf::DirectionSet refs = rf::read_set(ref_set);
+    if (refs.ids.empty()) throw rf::Error(ref_set, "directions", "is empty: no reference to measure the field against");
     // The field, cropped and filtered, held in memory; references are streamed. Every image, field or reference,
     // must have the size and kernel of the field's first.
     rf::Image like = rf::read_field_image(rf::image_path(images, t.ids[0]));

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     if (ec) throw rf::Error(out_dir, "", "cannot create the folder: " + ec.message());
     for (const std::string& spec : fields) {
       const auto eq = spec.find('=');
-      if (eq == std::string::npos || eq == 0) throw rf::Error("", "--field", "\"" + spec + "\" is not NAME=TRI[:IMAGES]");
+      if (eq == std::string::npos || eq == 0) throw rf::UsageError("--field", "\"" + spec + "\" is not NAME=TRI[:IMAGES]");
       const std::string name = spec.substr(0, eq), rest = spec.substr(eq + 1);
       const auto colon = rest.find(':');
       const std::string tri_path = rest.substr(0, colon), images = colon == std::string::npos ? "images" : rest.substr(colon + 1);

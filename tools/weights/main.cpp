@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   g_at->excludes(g_atd);
   return tool.run(argc, argv, [&] {
     if (map_path.empty() && lights_path.empty() && at_path.empty() && at_deg.empty())
-      throw rf::Error("", "", "give one of --map, --lights, --at or --at-deg");
+      throw rf::UsageError("", "give one of --map, --lights, --at or --at-deg");
     const rf::Scheme scheme = rf::parse_scheme(scheme_s);
     const rf::Triangulation t = rf::read_tri(tri_path);
     const rf::Locator loc(t);
