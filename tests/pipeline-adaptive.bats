@@ -123,6 +123,20 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
     --kernels "narrow:5,wide:4" -o bad.json
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"limits must grow from narrow to wide"* ]]
+  # a kernel file that is not there, and a combined field written over the images it is made from
+  run --separate-stderr "$ROOT/bin/two-level" select iter/003/set.json --tri iter/003/tri.json --rule density \
+    --kernels "narrow:22,nowhere.json:25,wide" -o bad.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == "two-level: nowhere.json: cannot read"* ]]
+  [ ! -e bad.json ]
+  sum0=$(cat images/*.exr | md5sum)
+  for d in images kimg ./images/; do
+    run --separate-stderr "$ROOT/bin/two-level" combine iter/003/set.json --tri iter/003/tri.json --wide k.json \
+      --wide-images kimg --out-dir "$d" -o bad.json
+    [ "$status" -eq 2 ]
+    [[ "$stderr" == "two-level: --out-dir: is the "*" images' folder"* ]]
+  done
+  [ "$(cat images/*.exr | md5sum)" = "$sum0" ]
   [ ! -e bad.json ]
 }
 

@@ -2,6 +2,8 @@
 //   two-level select SET --tri TRI [--rule paper|density] -o wide.json     which directions to record wide
 //   two-level combine SET --tri TRI --wide wide.json ... --out-dir DIR -o combined.json
 #include <cmath>
+#include <filesystem>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
@@ -9,6 +11,7 @@
 #include "field/field.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "refine/two_level.hpp"
+#include "rig/kernel.hpp"
 
 int main(int argc, char** argv) {
   rf::Tool tool("two-level", "Two-level reflectance fields: choose the directions to record with the wide kernel, "
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
         for (int v : rf::select_wide(tri, set, (threshold_deg > 0 ? threshold_deg : 9.0) * M_PI / 180)) add(v, "wide");
       } else {
         const auto ladder = rf::with_file("--kernels", [&] { return rf::parse_kernel_ladder(kernels); });
+        for (const auto& k : ladder) rf::with_file("--kernels", [&] { rf::load_kernel(k.kernel); });  // each one exists
         const auto step = rf::kernel_by_density(tri, ladder);
         for (size_t v = 0; v < step.size(); ++v)
           if (step[v] > 0) add(static_cast<int>(v), ladder[step[v]].kernel);
@@ -73,6 +77,9 @@ int main(int argc, char** argv) {
       is_wide[it - set.ids.begin()] = 1;
       other_kernel[it - set.ids.begin()] = wide.kernels[w].empty() ? "wide" : wide.kernels[w];
     }
+    for (const auto& [name, dir] : {std::pair<std::string, std::string>{"narrow", narrow_images}, {"wide", wide_images}})
+      if (std::filesystem::weakly_canonical(out_dir) == std::filesystem::weakly_canonical(dir))
+        throw rf::UsageError("--out-dir", "is the " + name + " images' folder; the combined images would overwrite the field they are made from");
     // Narrow pixel sums of every direction (for the scale of the wide images), then the combined images.
     std::vector<std::array<double, 3>> sums(set.ids.size());
     std::vector<rf::Image> narrow(set.ids.size());
