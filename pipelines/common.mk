@@ -70,7 +70,7 @@ EVAL := $(SESSION)/eval/ref.json
 # The map is copied in, so the session is self-contained.
 $(ENV): $(MAP)
 	@mkdir -p $(@D)
-	cp $< $@.tmp && mv $@.tmp $@
+	cp $< $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 
 $(WEIGHTS): $(FIELD_TRI) $(ENV)
 	@mkdir -p $(@D)
@@ -104,7 +104,7 @@ ifeq ($(CAMERA),rig-sim)
 # from brackets taken through it
 $(SESSION)/rig/rig.json: $(RIG)
 	@mkdir -p $(@D)
-	cp -r $(dir $(RIG))fixtures $(@D)/ && jq '.heads[].fixture |= sub("^.*/fixtures/"; "fixtures/")' $< > $@.tmp && mv $@.tmp $@
+	cp -r $(dir $(RIG))fixtures $(@D)/ && jq '.heads[].fixture |= sub("^.*/fixtures/"; "fixtures/")' $< > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(SESSION)/calibration.json:
 	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) STEP_DEG=$(CAL_STEP_DEG)
 $(SESSION)/response.json: $(SESSION)/calibration/set.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
@@ -126,6 +126,8 @@ endif
 # settings that change results, set by the including pipeline. Lights (MAP, ROTATE_DEG) may differ per run, and
 # ITERATIONS may grow to extend a session.
 SESSION_JSON := $(SESSION)/session.json
+# temporaries left by writers that were killed (SIGKILL, a power cut) go first
+$(if $(wildcard $(SESSION)),$(shell $(RF_ROOT)/pipelines/sweep-temps $(SESSION)))
 session_params := $(shell jq -cn '$$ARGS.named' $(foreach v,$(SESSION_VARS),--arg $(v) '$($(v))'))
 ifneq ($(wildcard $(SESSION_JSON)),)
 session_diff := $(shell jq -r --argjson now '$(session_params)' '.parameters | to_entries | map(select(.value != $$now[.key])) | map("\(.key)=\(.value) (now \($$now[.key]))") | join(", ")' $(SESSION_JSON) 2>&1)

@@ -224,3 +224,17 @@ fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16
   [ "$status" -eq 1 ]
   [ "$stderr" = 'relight: a\nb.json: cannot read: No such file or directory' ]
 }
+
+@test "a pipeline starting sweeps the temporaries of killed writers, and keeps those of running ones" {
+  fixed_mk SESSION=s s/session.json
+  sleep 0 & dead=$!; wait $dead   # a process id that is gone
+  sleep 60 & live=$!
+  mkdir -p s/images s/iter/000
+  touch "s/images/.3.exr.tmp.$dead.Ab12Cd" "s/iter/000/.set.json.tmp.$dead.x" "s/log.json.tmp.$dead" \
+        "s/images/.4.exr.tmp.$live.Zz99Yy" "s/images/.5.exr.tmp.XXXXXX"
+  fixed_mk SESSION=s s/session.json
+  kill $live
+  [ ! -e "s/images/.3.exr.tmp.$dead.Ab12Cd" ] && [ ! -e "s/iter/000/.set.json.tmp.$dead.x" ] && [ ! -e "s/log.json.tmp.$dead" ]
+  [ -e "s/images/.4.exr.tmp.$live.Zz99Yy" ]   # its writer still runs
+  [ -e "s/images/.5.exr.tmp.XXXXXX" ]         # no process id: not ours to judge
+}

@@ -4,10 +4,14 @@
 
 #include <dirent.h>
 
+#include <csignal>
+#include <cstdlib>
+
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
+#include "core/tool.hpp"
 
 namespace rf {
 namespace {
@@ -41,6 +45,31 @@ TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
   write_text(p, "new\n");
   EXPECT_EQ(read_text(p), "new\n");
   EXPECT_EQ(entries(dir), 1);
+}
+
+void killed_mid_write(int sig, const std::string& p) {
+  Tool tool("core-test", "");
+  char name[] = "core-test", arg[] = "x";
+  char* argv[] = {name, arg, nullptr};
+  tool.app.allow_extras();
+  std::exit(tool.run(2, argv, [&] {
+    write_atomic(p, [&](const std::string& tmp) {
+      write_text(tmp, "half");
+      std::raise(sig);
+    });
+  }));
+}
+
+// A tool stopped by SIGTERM, SIGINT or SIGHUP while an output is half-written removes its temporary before it dies
+// (Tool::run's handler): the old file stays and nothing else is left. The child dies by the signal itself.
+TEST(AtomicWrite, ASignalMidWriteLeavesTheOldFileAndNoTemporary) {
+  for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
+    const std::string dir = tmpdir(), p = dir + "/out.json";
+    write_text(p, "old\n");
+    EXPECT_EXIT(killed_mid_write(sig, p), ::testing::KilledBySignal(sig), "");
+    EXPECT_EQ(read_text(p), "old\n");
+    EXPECT_EQ(entries(dir), 1) << "signal " << sig;
+  }
 }
 
 TEST(AtomicWrite, MissingFolderIsAnErrorNamingTheTarget) {

@@ -4,7 +4,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -55,15 +58,44 @@ std::string read_text(const std::string& path) {
 }
 
 namespace {
-// A new empty temporary beside path (".NAME.tmp.XXXXXX", mode 0644).
+// The temporaries this process has open, for remove_temps_now (a signal handler): fixed slots of strdup'ed paths.
+std::array<std::atomic<char*>, 256> live_temps{};
+
+void track_temp(const std::string& tmp) {
+  char* p = ::strdup(tmp.c_str());
+  for (auto& slot : live_temps) {
+    char* empty = nullptr;
+    if (slot.compare_exchange_strong(empty, p)) return;
+  }
+  std::free(p);  // more than 256 at once: not tracked (none of the tools comes near)
+}
+
+void untrack_temp(const std::string& tmp) {
+  for (auto& slot : live_temps) {
+    char* p = slot.load();
+    if (p && tmp == p && slot.compare_exchange_strong(p, nullptr)) {
+      std::free(p);
+      return;
+    }
+  }
+}
+
+void remove_temp(const std::string& tmp) {
+  ::unlink(tmp.c_str());
+  untrack_temp(tmp);
+}
+
+// A new empty temporary beside path (".NAME.tmp.PID.XXXXXX", mode 0644): the process id tells a sweep whether its
+// writer is still running.
 std::string make_temp(const std::string& path) {
   const std::string dir = parent_dir(path);
   const std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
-  std::string tmpl = dir + "/." + base + ".tmp.XXXXXX";
+  std::string tmpl = dir + "/." + base + ".tmp." + std::to_string(::getpid()) + ".XXXXXX";
   int fd = ::mkstemp(tmpl.data());
   if (fd < 0) throw Error(path, "", "cannot create a temporary file in " + dir + ": " + errno_text());
   ::fchmod(fd, 0644);
   ::close(fd);
+  track_temp(tmpl);
   return tmpl;
 }
 
@@ -77,13 +109,19 @@ void write_atomic_impl(const std::string& path, const std::function<void(const s
       throw Error(path, "", "nothing was written (is the disk full?)");
     fsync_path(tmp, O_RDWR);
     if (::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path, "", "cannot rename into place: " + errno_text());
+    untrack_temp(tmp);
   } catch (...) {
-    ::unlink(tmp.c_str());
+    remove_temp(tmp);
     throw;
   }
   fsync_path(dir, O_RDONLY);
 }
 }  // namespace
+
+void remove_temps_now() {
+  for (auto& slot : live_temps)
+    if (char* p = slot.load()) ::unlink(p);
+}
 
 void write_atomic(const std::string& path, const std::function<void(const std::string&)>& write) {
   write_atomic_impl(path, write, false);
@@ -116,7 +154,8 @@ void write_bytes(const std::string& path, const std::string& bytes) {
 void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> tmps;
   auto remove_tmps = [&](size_t from) {
-    for (size_t i = from; i < tmps.size(); ++i) ::unlink(tmps[i].c_str());
+    for (size_t i = from; i < tmps.size(); ++i)
+      if (!tmps[i].empty()) remove_temp(tmps[i]);
   };
   try {
     for (const auto& [path, bytes] : files) {
@@ -141,6 +180,7 @@ void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
       remove_tmps(i);
       throw Error(files[i].first, "", "cannot rename into place: " + why);
     }
+    untrack_temp(tmps[i]);
     fsync_path(parent_dir(files[i].first), O_RDONLY);
   }
   for (const auto& [path, bytes] : files)

@@ -30,4 +30,8 @@ void write_text(const std::string& path, const std::string& text);
 
 bool file_exists(const std::string& path);
 
+// Removes the temporaries of outputs this process is writing; async-signal-safe (the tools call it on SIGTERM,
+// SIGINT and SIGHUP before they die, so a stopped run leaves no temporary behind).
+void remove_temps_now();
+
 }  // namespace rf

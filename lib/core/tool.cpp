@@ -1,5 +1,8 @@
 #include "core/tool.hpp"
 
+#include "core/files.hpp"
+
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -69,6 +72,15 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   if (const std::string m = non_finite(app); !m.empty()) {
     std::cerr << name_ << ": " << m << " (see " << name_ << " --help)\n";
     return 2;
+  }
+  for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
+    struct sigaction sa {};
+    sa.sa_handler = [](int s) {
+      remove_temps_now();
+      ::signal(s, SIG_DFL);
+      ::raise(s);
+    };
+    ::sigaction(sig, &sa, nullptr);
   }
   omp_set_num_threads(thread_count());
   try {
