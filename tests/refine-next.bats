@@ -89,8 +89,8 @@ setup() {
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"give --error loo-area2"* ]]
   run --separate-stderr refine-next set.json --tri tri.json --light quarter.exr --light-rotate-deg nan -o x.json --errors ex.json
-  [ "$status" -eq 1 ]
-  [[ "$stderr" == *"--light-rotate-deg: is not a finite number"* ]]
+  [ "$status" -eq 2 ]
+  [[ "$stderr" == *"--light-rotate-deg: nan is not a finite number"* ]]
   [ ! -e x.json ] && [ ! -e ex.json ]
 }
 

@@ -238,3 +238,25 @@ fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16
   [ -e "s/images/.4.exr.tmp.$live.Zz99Yy" ]   # its writer still runs
   [ -e "s/images/.5.exr.tmp.XXXXXX" ]         # no process id: not ours to judge
 }
+
+@test "a hand-edited triangulation (a triangle reversed, one missing, one twice) is refused with what is wrong" {
+  field
+  jq '.triangles[3].ids |= [.[0], .[2], .[1]]' tri.json > reversed.json
+  jq 'del(.triangles[3])' tri.json > missing.json
+  jq '.triangles += [.triangles[3]]' tri.json > twice.json
+  for f in reversed missing twice; do
+    run --separate-stderr weights $f.json --map "$MAP" -q -o w2.json
+    [ "$status" -eq 1 ]
+    assert_one_line_error weights $f.json "triangles: "
+    [[ "$stderr" == *"run triangulate on the set again"* ]]
+    [ ! -e w2.json ]
+  done
+  run --separate-stderr weights reversed.json --map "$MAP" -q -o w2.json
+  [[ "$stderr" == *"is not counter-clockwise"* ]]
+  run --separate-stderr refine-next set.json --tri missing.json --images img -o n.json --errors e.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *"a triangle is missing"* ]]
+  run --separate-stderr sse-eval twice.json --images img --reference set.json --reference-images img -o e.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *"in two triangles of the same orientation"* ]]
+}

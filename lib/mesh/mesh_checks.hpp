@@ -30,6 +30,7 @@ inline double boundary_enclosed_solid_angle(const Triangulation& t) {
 
 // Edge sharing, orientation, Euler's formula, positive areas, area identity, boundary consistency.
 inline void expect_valid_triangulation(const Triangulation& t, bool check_delaunay) {
+  EXPECT_EQ(triangulation_problem(t), "");  // the library's own check (read_tri) agrees
   const int V = static_cast<int>(t.dirs.size());
   std::map<std::pair<int, int>, int> directed, undirected;
   for (const auto& tri : t.tris) {

@@ -1,5 +1,7 @@
 #include "mesh/triangulation.hpp"
 
+#include <unordered_map>
+
 #include <libqhullcpp/Qhull.h>
 #include <libqhullcpp/QhullError.h>
 #include <libqhullcpp/QhullFacetList.h>
@@ -184,6 +186,43 @@ double covered_solid_angle(const Triangulation& t) {
   double s = 0;
   for (const auto& tri : t.tris) s += solid_angle(t.dirs[tri[0]], t.dirs[tri[1]], t.dirs[tri[2]]);
   return s;
+}
+
+std::string triangulation_problem(const Triangulation& t) {
+  const long V = static_cast<long>(t.dirs.size());
+  std::unordered_map<long, int> directed;  // key a * V + b
+  std::vector<char> used(V, 0), on_boundary(V, 0);
+  for (size_t i = 0; i < t.tris.size(); ++i) {
+    const auto& tri = t.tris[i];
+    if (!(t.dirs[tri[0]].cross(t.dirs[tri[1]]).dot(t.dirs[tri[2]]) > 0))
+      return "triangle " + std::to_string(i) + " is not counter-clockwise seen from outside";
+    for (int e = 0; e < 3; ++e) {
+      used[tri[e]] = 1;
+      if (++directed[tri[e] * V + tri[(e + 1) % 3]] > 1)
+        return "the edge " + std::to_string(t.ids[tri[e]]) + "-" + std::to_string(t.ids[tri[(e + 1) % 3]]) +
+               " is in two triangles of the same orientation";
+    }
+  }
+  long edges = 0, boundary_edges = 0;
+  for (int b : t.boundary) on_boundary[b] = 1;
+  for (const auto& [key, n] : directed) {
+    const long a = key / V, b = key % V;
+    const bool twin = directed.count(b * V + a) > 0;
+    if (!twin) {
+      ++boundary_edges, ++edges;
+      if (!on_boundary[a] || !on_boundary[b])
+        return "the edge " + std::to_string(t.ids[a]) + "-" + std::to_string(t.ids[b]) +
+               " has a triangle on one side only but is not on the boundary (a triangle is missing)";
+    } else if (a < b) {
+      ++edges;
+    }
+  }
+  for (long v = 0; v < V; ++v)
+    if (!used[v]) return "direction " + std::to_string(t.ids[v]) + " is in no triangle";
+  if (V - edges + static_cast<long>(t.tris.size()) != 1) return "its triangles do not form one disc (V - E + F is not 1)";
+  if (boundary_edges != static_cast<long>(t.boundary.size()))
+    return "its boundary edges do not form one loop through the " + std::to_string(t.boundary.size()) + " boundary directions";
+  return "";
 }
 
 }  // namespace rf

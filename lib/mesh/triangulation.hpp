@@ -4,6 +4,7 @@
 // triangulation, so every triangle's circumcircle holds no other direction.
 #pragma once
 #include <array>
+#include <string>
 #include <vector>
 
 #include "sphere/direction.hpp"
@@ -19,6 +20,12 @@ struct Triangulation {
   std::vector<int> boundary;             // vertices joined to the guardian, by ascending phi (ties by id)
   std::vector<std::vector<int>> one_rings;  // per vertex: neighbours sharing an edge of T (Eq. 6), ascending
 };
+
+// What is wrong with a triangulation read from a file (hand-edited, or of another set), or "" if nothing: the cheap
+// invariants of triangulate's output, each triangle counter-clockwise from outside, every edge in at most two
+// triangles and once in each direction, Euler's V - E + F = 1 of a disc, the boundary edges one loop through the
+// boundary vertices, every vertex in a triangle.
+std::string triangulation_problem(const Triangulation& t);
 
 struct TriangulateOptions {
   // Directions closer than this are rejected as near-duplicates (Qhull cannot keep both apart reliably, and the

@@ -84,6 +84,8 @@ Triangulation read_tri(const std::string& path) {
       for (const json& nb : rs[i]["neighbours"]) t.one_rings[v].push_back(lookup(nb, f + ".neighbours"));
     }
     if (t.boundary.empty()) throw Error("", "boundary", "is empty: a triangulation of the hemisphere has a boundary");
+    if (const std::string p = triangulation_problem(t); !p.empty())
+      throw Error("", "triangles", p + " (edited by hand? run triangulate on the set again)");
     return t;
   });
 }

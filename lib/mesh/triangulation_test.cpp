@@ -46,6 +46,28 @@ TEST(Triangulate, FixedPatternIsValidAndDelaunay) {
     for (int v : t.tris[i]) EXPECT_NEAR(angle_between(t.circumcentre[i], t.dirs[v]), t.circumradius_rad[i], 1e-12);
 }
 
+// What read_tri refuses: each way a hand edit breaks a valid triangulation (the valid ones pass in
+// expect_valid_triangulation, in every test here).
+TEST(Triangulate, ProblemsOfAnEditedTriangulationAreNamed) {
+  const Triangulation good = tri(grid(5, 12));
+  auto problem = [&](auto edit) {
+    Triangulation t = good;
+    edit(t);
+    return triangulation_problem(t);
+  };
+  EXPECT_NE(problem([](Triangulation& t) { std::swap(t.tris[4][1], t.tris[4][2]); }).find("not counter-clockwise"),
+            std::string::npos);
+  EXPECT_NE(problem([](Triangulation& t) { t.tris.erase(t.tris.begin() + 4); }).find("a triangle is missing"),
+            std::string::npos);
+  EXPECT_NE(problem([](Triangulation& t) { t.tris.push_back(t.tris[4]); }).find("same orientation"), std::string::npos);
+  EXPECT_NE(problem([](Triangulation& t) { t.boundary.pop_back(); }), "");
+  EXPECT_NE(problem([](Triangulation& t) {
+              t.dirs.push_back(Vec3(0, 0, 1));
+              t.ids.push_back(999);
+            }).find("direction 999 is in no triangle"),
+            std::string::npos);
+}
+
 TEST(Triangulate, RegularGridWithZenithAndHorizon) {
   const auto d = grid(9, 36);
   const Triangulation t = tri(d);
