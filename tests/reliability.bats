@@ -259,4 +259,9 @@ fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16
   run --separate-stderr sse-eval twice.json --images img --reference set.json --reference-images img -o e.json
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"in two triangles of the same orientation"* ]]
+  # a set whose directions moved since it was triangulated
+  jq '.directions[2].theta_rad += 0.01' set.json > moved.json
+  run --separate-stderr refine-next moved.json --tri tri.json --images img -o n.json --errors e.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error refine-next moved.json "direction $(jq '.directions[2].id' set.json) differs"
 }

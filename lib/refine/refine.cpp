@@ -59,6 +59,10 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
                     const InnerProducts& cache, InnerProducts& inner, double previous_total, int previous_plateau) {
   const int n = static_cast<int>(tri.ids.size());
   if (tri.ids != set.ids) throw Error("", "triangulation", "is not the triangulation of this set (its ids differ)");
+  for (int i = 0; i < n; ++i)
+    if (!((tri.dirs[i] - set.dirs[i]).norm() < 1e-9))
+      throw Error("", "triangulation", "is not the triangulation of this set (direction " + std::to_string(set.ids[i]) +
+                                           " differs; run triangulate again)");
   if (!opt.light.empty() && (opt.measure != ErrorMeasure::loo_area2 || opt.light.size() != tri.tris.size()))
     throw Error("", "light", "a target light needs --error loo-area2 and one energy per triangle");
   RefineResult r;
