@@ -15,8 +15,13 @@ SHELL := bash
 VERSION := 0.1.0
 PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2 pugixml libusb-1.0 libtiff-4
 CXX ?= g++
+# what the code needs (kept when CXXFLAGS is given on the command line), then the user's flags
+RF_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP
 CXXFLAGS ?= -O2
-CXXFLAGS += -std=c++17 -Wall -Wextra -Werror -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP
+# make SANITIZE=address,undefined: AddressSanitizer and UndefinedBehaviorSanitizer, every finding fatal
+ifneq ($(SANITIZE),)
+RF_CXXFLAGS += -fsanitize=$(SANITIZE) -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+endif
 PKG_CFLAGS = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags $(PKGS)))
 CPPFLAGS += -Ilib $(PKG_CFLAGS) -DRF_VERSION='"$(VERSION)"'
 LDLIBS += $(shell pkg-config --libs $(PKGS)) -fopenmp
@@ -31,7 +36,7 @@ all: $(BINS)
 
 build/%.o: %.cpp
 	@mkdir -p $(@D)
-	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+	$(CXX) $(CPPFLAGS) $(RF_CXXFLAGS) $(CXXFLAGS) -c $< -o $@
 
 $(LIB): $(LIB_SRCS:%.cpp=build/%.o)
 	@mkdir -p $(@D)
@@ -39,29 +44,29 @@ $(LIB): $(LIB_SRCS:%.cpp=build/%.o)
 
 bin/%: build/tools/%/main.o $(LIB)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 build/lib/core/core_test.o build/lib/rig/fixture_test.o: CPPFLAGS += -DRF_SOURCE_DIR='"$(CURDIR)"'
 build/unit-tests: $(TEST_SRCS:%.cpp=build/%.o) $(LIB)
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) -lgtest -lgtest_main -pthread
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS) -lgtest -lgtest_main -pthread
 
 build/make-test-exr: build/tests/tools/make_test_exr.o $(LIB)
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 build/exr-rel: build/tests/tools/exr_rel.o $(LIB)
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 build/png-diff: build/tests/tools/png_diff.o $(LIB)
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 build/bench-geometry: build/tests/bench/bench_geometry.o $(LIB)
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 build/bench-hdr: build/tests/bench/bench_hdr.o $(LIB)
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 build/bench-exr-read: build/tests/bench/bench_exr_read.o
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 deps:
 	scripts/install-deps
@@ -74,6 +79,14 @@ test-run: all build/unit-tests build/make-test-exr build/png-diff build/exr-rel
 	build/unit-tests --gtest_brief=1
 	bats --formatter tap tests tools | tee build/bats.tap | grep -v '^ok ' || true
 	@tests/bats-summary build/bats.tap
+
+# make sanitize: the unit tests and every bats suite once more with AddressSanitizer and UndefinedBehaviorSanitizer,
+# on a copy of the tree in build/san (its own bin/ and build/, so the normal build stays as it is)
+sanitize: deps
+	rm -rf build/san && mkdir -p build/san
+	tar -c --exclude=./build --exclude=./bin --exclude=./.git --exclude=./demo-session . | tar -x -C build/san
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  $(MAKE) --no-print-directory -C build/san SANITIZE=address,undefined CXXFLAGS=-O1 test-run
 
 bench: deps
 	scripts/install-deps bench
@@ -129,5 +142,5 @@ view: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig demo report view clean
+.PHONY: all deps test test-run sanitize bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)
