@@ -88,6 +88,21 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  $(MAKE) --no-print-directory -C build/san SANITIZE=address,undefined CXXFLAGS=-O1 test-run
 
+# make fuzz [FUZZ_SECONDS=300]: libFuzzer (clang, with AddressSanitizer and UBSan) on the parsers of user files, from
+# the small corpus in tests/fuzz/corpus; new inputs it finds go to build/fuzz/corpus, a crash to build/fuzz/crash-*
+FUZZ_SECONDS ?= 300
+FUZZ_SRCS := $(filter-out lib/core/tool.cpp,$(LIB_SRCS)) tests/fuzz/fuzz_parsers.cpp
+build/fuzz/fuzz-parsers: $(FUZZ_SRCS)
+	@mkdir -p $(@D)
+	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -ffp-contract=off \
+	  $(CPPFLAGS) $^ -o $@ $(filter-out -fopenmp,$(LDLIBS))
+fuzz: deps
+	scripts/install-deps fuzz
+	$(MAKE) --no-print-directory build/fuzz/fuzz-parsers
+	mkdir -p build/fuzz/corpus
+	cd build/fuzz && RF_SCHEMA_DIR=$(CURDIR)/schemas ./fuzz-parsers -max_total_time=$(FUZZ_SECONDS) -timeout=10 \
+	  -rss_limit_mb=2048 -print_final_stats=1 corpus $(CURDIR)/tests/fuzz/corpus
+
 bench: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory bench-run
@@ -142,5 +157,5 @@ view: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run sanitize bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig demo report view clean
+.PHONY: all deps test test-run sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

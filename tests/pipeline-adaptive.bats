@@ -41,7 +41,8 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
     after=$(find k/images -name '*.exr' -printf '%f %T@\n' | sort)
     # images captured before the kill were not captured again
     [ -z "$(comm -23 <(echo "$before") <(echo "$after"))" ]
-    diff -r --exclude='.*.tmp.*' --exclude=rig.lock --exclude=log --exclude=cache k ref
+    [ -z "$(find k -name '*.tmp.*')" ]  # the re-run swept the temporaries the kill left
+    diff -r --exclude=rig.lock --exclude=log --exclude=cache k ref
   done
 }
 

@@ -42,7 +42,8 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
     # nothing half-written: every manifest present parses
     for f in $(find k -name '*.json' 2>/dev/null); do jq -e . "$f" >/dev/null; done
     fixed SESSION=k N=600 >/dev/null 2>&1
-    diff -r --exclude='.*.tmp.*' --exclude=log k ref  # a temporary left by the kill is harmless: it is never read
+    [ -z "$(find k -name '*.tmp.*')" ]  # the re-run swept the temporaries the kill left
+    diff -r --exclude=log k ref
   done
 }
 
