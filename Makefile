@@ -16,7 +16,8 @@ VERSION := 0.1.0
 PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2 pugixml libusb-1.0 libtiff-4
 CXX ?= g++
 # what the code needs (kept when CXXFLAGS is given on the command line), then the user's flags
-RF_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP
+WERROR ?= -Werror
+RF_CXXFLAGS := -std=c++17 -Wall -Wextra $(WERROR) -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP
 CXXFLAGS ?= -O2
 # make SANITIZE=address,undefined: AddressSanitizer and UndefinedBehaviorSanitizer, every finding fatal
 ifneq ($(SANITIZE),)
@@ -81,12 +82,13 @@ test-run: all build/unit-tests build/make-test-exr build/png-diff build/exr-rel
 	@tests/bats-summary build/bats.tap
 
 # make sanitize: the unit tests and every bats suite once more with AddressSanitizer and UndefinedBehaviorSanitizer,
-# on a copy of the tree in build/san (its own bin/ and build/, so the normal build stays as it is)
+# on a copy of the tree in build/san (its own bin/ and build/, so the normal build stays as it is); without -Werror,
+# since GCC 12 warns about its own <regex> under the sanitizers (maybe-uninitialized)
 sanitize: deps
 	rm -rf build/san && mkdir -p build/san
 	tar -c --exclude=./build --exclude=./bin --exclude=./.git --exclude=./demo-session . | tar -x -C build/san
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-	  $(MAKE) --no-print-directory -C build/san SANITIZE=address,undefined CXXFLAGS=-O1 test-run
+	  $(MAKE) --no-print-directory -j$$(nproc) -C build/san SANITIZE=address,undefined CXXFLAGS=-O1 WERROR= test-run
 
 # make fuzz [FUZZ_SECONDS=300]: libFuzzer (clang, with AddressSanitizer and UBSan) on the parsers of user files, from
 # the small corpus in tests/fuzz/corpus; new inputs it finds go to build/fuzz/corpus, a crash to build/fuzz/crash-*
