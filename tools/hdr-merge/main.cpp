@@ -46,10 +46,10 @@ int main(int argc, char** argv) {
       img.attrs["bracket"] = in[0];
       img.attrs["saturated_pixels"] = std::to_string(st.saturated);
       img.attrs["underexposed_pixels"] = std::to_string(st.underexposed);
+      rf::write_exr(out, img, rf::PixelFormat::float32);  // notes only after the output is there: a failure is one line
       if (st.saturated || st.underexposed)
         std::fprintf(stderr, "hdr-merge: %s: %ld pixels saturated in every frame (the shortest exposure used), %ld black in "
                              "every frame (the longest used), of %ld\n", in[0].c_str(), st.saturated, st.underexposed, st.pixels);
-      rf::write_exr(out, img, rf::PixelFormat::float32);
     };
     // linear frames (16-bit PNG, OpenEXR) need no response: the estimator with f^-1 the identity
     if (!brackets[0].frames.empty() && rf::is_linear_frame(brackets[0].frames[0].file)) {
@@ -91,14 +91,14 @@ int main(int argc, char** argv) {
       });
       rf::json doc = rf::response_to_json(cal, static_cast<int>(brackets.size()));
       doc["exposure_ratios_equal"] = rf::equal_ratios(all_exposures);
+      doc["producer"] = rf::producer(tool.name(), tool.args(), in);
+      rf::write_manifest(out, doc, "response");
       if (doc["exposure_ratios_equal"])
         std::fprintf(stderr, "hdr-merge: %s: the exposures step by one ratio: the response is only weakly determined "
                              "(take unequal steps, such as 20, 80, 200, 1000 ms)\n", in[0].c_str());
       if (!cal.converged)
         std::fprintf(stderr, "hdr-merge: %s: not converged after %d updates (last change %.2g)\n", in[0].c_str(),
                      cal.iterations, cal.change);
-      doc["producer"] = rf::producer(tool.name(), tool.args(), in);
-      rf::write_manifest(out, doc, "response");
       return;
     }
     if (in.size() != 1) throw rf::UsageError("", "merge one bracket at a time (several are for --calibrate)");
