@@ -98,8 +98,8 @@ setup() {
 
 @test "view-export: bad input is one line naming what is wrong, and no manifest is written" {
   run --separate-stderr view-export --field nonsense --out-dir bad
-  [ "$status" -eq 1 ]
-  [[ "$stderr" == 'view-export: --field: "nonsense" is not NAME=TRI[:IMAGES]' ]]
+  [ "$status" -eq 2 ]
+  [[ "$stderr" == 'view-export: --field: "nonsense" is not NAME=TRI[:IMAGES] (see view-export --help)' ]]
   run --separate-stderr view-export --field a=s/adaptive/iter/002/tri.json:nowhere --out-dir bad
   [ "$status" -eq 1 ]
   assert_one_line_error view-export nowhere/0.exr "no such file"
