@@ -1,18 +1,16 @@
 #include "core/tool.hpp"
 
-#include "core/files.hpp"
-
-#include <csignal>
-#include <cmath>
-#include <cstdlib>
-#include <sstream>
-
 #include <omp.h>
 
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 
 #ifndef RF_VERSION
 #define RF_VERSION "0.0.0"
@@ -25,6 +23,13 @@ Tool::Tool(std::string name, std::string description) : app(std::move(descriptio
 }
 
 namespace {
+// s as a whole number (strtod's syntax, so "nan" and "inf" are numbers too).
+bool as_number(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end && *end == '\0';
+}
+
 // A message is one line: line breaks that came with input text (a file name, a JSON string) are shown as \n.
 std::string one_line(std::string s) {
   for (size_t p = 0; (p = s.find_first_of("\r\n", p)) != std::string::npos;) s.replace(p, 1, s[p] == '\n' ? "\\n" : "\\r");
@@ -57,9 +62,8 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
         std::stringstream parts(r);
         std::string t;
         while (std::getline(parts, t, ',')) {
-          char* end = nullptr;
-          const double v = std::strtod(t.c_str(), &end);
-          if (!t.empty() && end && *end == '\0' && !std::isfinite(v))
+          double v;
+          if (as_number(t, v) && !std::isfinite(v))
             return o->get_name() + ": " + t + " is not a finite number";
         }
       }
@@ -98,9 +102,8 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
 CLI::Validator positive() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(s.c_str(), &end);
-        return end && *end == '\0' && !s.empty() && v > 0 ? "" : "Value " + s + " is not a number above 0";
+        double v;
+        return as_number(s, v) && v > 0 ? "" : "Value " + s + " is not a number above 0";
       },
       "POSITIVE");
 }
@@ -108,9 +111,8 @@ CLI::Validator positive() {
 CLI::Validator non_negative() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(s.c_str(), &end);
-        return end && *end == '\0' && !s.empty() && v >= 0 ? "" : "Value " + s + " is not a number of 0 or more";
+        double v;
+        return as_number(s, v) && v >= 0 ? "" : "Value " + s + " is not a number of 0 or more";
       },
       "NON-NEGATIVE");
 }
