@@ -143,6 +143,15 @@ bool exr_complete(const std::string& path, int width, int height, std::string* w
   }
 }
 
+std::pair<int, int> exr_size(const std::string& path) {
+  try {
+    const Imath::Box2i dw = Imf::InputFile(path.c_str()).header().dataWindow();
+    return {dw.max.x - dw.min.x + 1, dw.max.y - dw.min.y + 1};
+  } catch (const std::exception& e) {
+    throw Error(path, "", std::string("cannot read OpenEXR: ") + e.what());
+  }
+}
+
 bool keep_existing_image(const std::string& tool, const std::string& path, int width, int height) {
   if (!file_exists(path)) return false;
   std::string why;

@@ -3,6 +3,7 @@
 #pragma once
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rf {
@@ -27,6 +28,8 @@ void write_exr(const std::string& path, const Image& img, PixelFormat format);
 // Whether path is an OpenEXR image with all its pixels there (a file cut short by a crash or a full disk is not) and,
 // when width > 0, of width x height. Reads the header and the offset table only; *why says what is wrong.
 bool exr_complete(const std::string& path, int width, int height, std::string* why);
+// Width and height from the header only.
+std::pair<int, int> exr_size(const std::string& path);
 
 // An image a capture step may keep ("already there"): missing gives false; there but not complete or of another size
 // gives false with one line on stderr ("tool: path: ...; captured again"), so that the step captures it again.

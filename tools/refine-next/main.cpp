@@ -6,6 +6,8 @@
 #include "core/files.hpp"
 #include "core/manifest.hpp"
 #include "core/tool.hpp"
+#include "field/field.hpp"
+#include "image/exr.hpp"
 #include "light/target.hpp"
 #include "mesh/locate.hpp"
 #include "mesh/triangulation_io.hpp"
@@ -95,7 +97,10 @@ int main(int argc, char** argv) {
       opt.light = rf::with_file(light_path, [&] { return rf::light_per_triangle(loc, map, how); });
       inputs.push_back(light_path);
     }
-    const rf::json config{{"folder", opt.images}, {"roi", {opt.roi.x, opt.roi.y, opt.roi.w, opt.roi.h}}, {"box", opt.box}};
+    // what the inner products were computed from: a cache of other images (folder, size, crop, filter) is not used
+    const auto [w0, h0] = rf::exr_size(rf::image_path(opt.images, set.ids.at(0)));
+    const rf::json config{{"folder", opt.images}, {"size", {w0, h0}}, {"roi", {opt.roi.x, opt.roi.y, opt.roi.w, opt.roi.h}},
+                          {"box", opt.box}};
     rf::InnerProducts cache, inner;
     if (!cache_path.empty() && rf::file_exists(cache_path)) {
       cache = rf::inner_from_json(rf::read_manifest(cache_path, "inner"), config);
