@@ -33,9 +33,10 @@ double shutter_seconds(const std::string& label) {
   char* end = nullptr;
   const auto slash = l.find('/');
   if (slash != std::string::npos) {
-    const double a = std::strtod(l.substr(0, slash).c_str(), &end);
+    const std::string num = l.substr(0, slash), den = l.substr(slash + 1);  // kept alive: end points into them
+    const double a = std::strtod(num.c_str(), &end);
     if (*end) return NAN;
-    const double b = std::strtod(l.substr(slash + 1).c_str(), &end);
+    const double b = std::strtod(den.c_str(), &end);
     return *end || !(b > 0) ? NAN : a / b;
   }
   const double v = std::strtod(l.c_str(), &end);
