@@ -129,7 +129,7 @@ void send_enttec(const Universe& u, const std::string& serial) {
   // FTDI vendor requests: reset (0), purge RX and TX (reset 1 and 2), latency timer 2 ms (9)
   const uint8_t out = LIBUSB_REQUEST_TYPE_VENDOR | LIBUSB_RECIPIENT_DEVICE | LIBUSB_ENDPOINT_OUT;
   for (const auto& [req, val] : std::vector<std::pair<uint8_t, uint16_t>>{{0, 0}, {0, 1}, {0, 2}, {9, 2}}) {
-    rc = retry([&] { return libusb_control_transfer(usb.handle, out, req, val, 1, nullptr, 0, 1000); });
+    rc = retry([&, req = req, val = val] { return libusb_control_transfer(usb.handle, out, req, val, 1, nullptr, 0, 1000); });
     if (rc < 0) usb.fail(rc, "the FTDI set-up was refused");
   }
   // Get Widget Parameters (no user configuration bytes), and its reply within half a second
