@@ -22,14 +22,19 @@ ERROR_MEASURE ?= loo-area2
 # triangle in place of its solid angle (refine-next --light)
 LIGHT_AWARE ?= 0
 refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(abspath $(MAP)) --light-rotate-deg $(ROTATE_DEG))
-it = $(shell printf %03d $(1))
+# Iteration numbers and their three-digit names from two shells for the whole session, not one per iteration (a
+# finished session's make answers at once): NAMES is -01 000 001 ... so that word k of NAMES, CUR and NEXT is the
+# name of iteration k - 2, k - 1 and k.
 ITERS := $(shell seq 0 $(ITERATIONS))
-LAST := $(call it,$(ITERATIONS))
+NAMES := $(shell seq -f %03.0f -1 $(words $(ITERS)))
+CUR := $(wordlist 2,$(words $(NAMES)),$(NAMES))
+NEXT := $(wordlist 3,$(words $(NAMES)),$(NAMES))
+LAST := $(word $(words $(ITERS)),$(CUR))
 # ITERATIONS may grow (the session goes on from its last set) but not shrink: the session's renders and evaluations
 # are of its last iteration, and would be printed beside the smaller count.
 RUN_SETS := $(sort $(wildcard $(SESSION)/iter/[0-9][0-9][0-9]/set.json))
 RUN_LAST := $(patsubst 0%,%,$(patsubst 0%,%,$(notdir $(patsubst %/set.json,%,$(lastword $(RUN_SETS))))))
-ifneq ($(wildcard $(SESSION)/iter/$(call it,$(words $(ITERS)))/set.json),)
+ifneq ($(wildcard $(SESSION)/iter/$(word $(words $(ITERS)),$(NEXT))/set.json),)
 $(error $(lastword $(RUN_SETS)): the session has run $(RUN_LAST) iterations; use ITERATIONS=$(RUN_LAST) or more, or another SESSION)
 endif
 FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
@@ -50,23 +55,25 @@ $(SESSION)/iter/000/set.json: | $(SESSION_JSON)
 
 # Per iteration j: capture and triangulate S_j; refine-next writes errors and inner products of j, then S_j+1.
 define iteration
-$(SESSION)/iter/$(call it,$(1))/capture.json: $(SESSION)/iter/$(call it,$(1))/set.json $(CAPTURE_NEEDS)
+$(SESSION)/iter/$(2)/capture.json: $(SESSION)/iter/$(2)/set.json $(CAPTURE_NEEDS)
 	@mkdir -p $(SESSION)/images
-	$$(step) $$(call capture,iter/$(call it,$(1))/set.json,images,iter/$(call it,$(1))/capture.json)
+	$$(step) $$(call capture,iter/$(2)/set.json,images,iter/$(2)/capture.json)
 
-$(SESSION)/iter/$(call it,$(1))/tri.json: $(SESSION)/iter/$(call it,$(1))/set.json
-	$$(step) $(BIN)/triangulate iter/$(call it,$(1))/set.json -o iter/$(call it,$(1))/tri.json
+$(SESSION)/iter/$(2)/tri.json: $(SESSION)/iter/$(2)/set.json
+	$$(step) $(BIN)/triangulate iter/$(2)/set.json -o iter/$(2)/tri.json
 
-$(SESSION)/iter/$(call it,$(2))/set.json: $(SESSION)/iter/$(call it,$(1))/tri.json $(SESSION)/iter/$(call it,$(1))/capture.json
+$(SESSION)/iter/$(4)/set.json: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json
 	@mkdir -p $$(@D)
-	$(RF_ROOT)/pipelines/step $(SESSION) $$(call in_session,$$@) $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(call it,$(1))/set.json --tri iter/$(call it,$(1))/tri.json --images images \
+	$(RF_ROOT)/pipelines/step $(SESSION) $$(call in_session,$$@) $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
 	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) --scheme $(SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
-	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(call it,$(shell echo $$(($(1) - 1))))/inner.json \
-	  --errors iter/$(call it,$(1))/errors.json --inner iter/$(call it,$(1))/inner.json -o iter/$(call it,$(2))/set.json
+	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(3)/inner.json \
+	  --errors iter/$(2)/errors.json --inner iter/$(2)/inner.json -o iter/$(4)/set.json
 
-$(SESSION)/iter/$(call it,$(1))/errors.json: $(SESSION)/iter/$(call it,$(2))/set.json
+$(SESSION)/iter/$(2)/errors.json: $(SESSION)/iter/$(4)/set.json
 endef
-$(foreach j,$(filter-out $(ITERATIONS),$(ITERS)),$(eval $(call iteration,$(j),$(shell echo $$(($(j) + 1))))))
+# iteration(number j, its name, the name of j - 1, of j + 1)
+$(foreach k,$(wordlist 2,$(words $(ITERS)),$(ITERS)),\
+  $(eval $(call iteration,$(word $(k),$(ITERS)),$(word $(k),$(CUR)),$(word $(k),$(NAMES)),$(word $(k),$(NEXT)))))
 
 $(FINAL_CAPTURE): $(FINAL_SET) $(CAPTURE_NEEDS)
 	@mkdir -p $(SESSION)/images

@@ -30,3 +30,15 @@ row() {  # name set flags paper
 }
 row "fixed 1025, one pass" fixed.json "" "131 min"
 row "adaptive 256 + 48 x 16" adaptive/iter/048/set.json "--by-iteration" "245 min"
+
+# Make's own cost: what `make -n` of a 48-iteration adaptive session takes before any rule runs (a finished session
+# re-run costs the same): wall and CPU, median of 3, and the processes it starts.
+echo "# make -n -f pipelines/adaptive.mk ITERATIONS=48 (a new session folder)"
+M=$(mktemp -d)
+for k in 1 2 3; do
+  /usr/bin/time -f '%e %U %S' -o "$M/t$k" make -n -s -f "$ROOT/pipelines/adaptive.mk" SESSION="$M/s" ITERATIONS=48 >/dev/null
+done
+procs=$( { strace -f -qq -e trace=execve -o "$M/trace" make -n -s -f "$ROOT/pipelines/adaptive.mk" SESSION="$M/s" ITERATIONS=48 >/dev/null \
+  && grep -c execve "$M/trace"; } 2>/dev/null || echo "n/a (no strace)")
+cat "$M"/t? | sort -n | sed -n 2p | awk -v p="$procs" '{ printf "  %.3f s wall, %.3f s CPU (median of 3); processes started: %s\n", $1, $2 + $3, p }'
+rm -rf "$M"
