@@ -93,11 +93,15 @@ sanitize: deps
 # make fuzz [FUZZ_SECONDS=300]: libFuzzer (clang, with AddressSanitizer and UBSan) on the parsers of user files, from
 # the small corpus in tests/fuzz/corpus; new inputs it finds go to build/fuzz/corpus, a crash to build/fuzz/crash-*
 FUZZ_SECONDS ?= 300
-FUZZ_SRCS := $(filter-out lib/core/tool.cpp,$(LIB_SRCS)) tests/fuzz/fuzz_parsers.cpp
-build/fuzz/fuzz-parsers: $(FUZZ_SRCS)
+FUZZ_FLAGS := -std=c++17 -O1 -g -fno-sanitize-recover=all -ffp-contract=off
+FUZZ_OBJS := $(patsubst %.cpp,build/fuzz/%.o,$(filter-out lib/core/tool.cpp,$(LIB_SRCS)))
+build/fuzz/%.o: %.cpp
 	@mkdir -p $(@D)
-	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -ffp-contract=off \
-	  $(CPPFLAGS) $^ -o $@ $(filter-out -fopenmp,$(LDLIBS))
+	clang++ $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link,address,undefined $(CPPFLAGS) -c $< -o $@
+build/fuzz/librf.a: $(FUZZ_OBJS)
+	rm -f $@ && ar rcs $@ $^
+build/fuzz/fuzz-parsers: tests/fuzz/fuzz_parsers.cpp build/fuzz/librf.a
+	clang++ $(FUZZ_FLAGS) -fsanitize=fuzzer,address,undefined $(CPPFLAGS) $^ -o $@ $(filter-out -fopenmp,$(LDLIBS))
 fuzz: deps
 	scripts/install-deps fuzz
 	$(MAKE) --no-print-directory build/fuzz/fuzz-parsers
