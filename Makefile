@@ -83,11 +83,13 @@ test-run: all build/unit-tests build/make-test-exr build/png-diff build/exr-rel
 
 # make sanitize: the unit tests and every bats suite once more with AddressSanitizer and UndefinedBehaviorSanitizer,
 # on a copy of the tree in build/san (its own bin/ and build/, so the normal build stays as it is); without -Werror,
-# since GCC 12 warns about its own <regex> under the sanitizers (maybe-uninitialized)
+# since GCC 12 warns about its own <regex> under the sanitizers (maybe-uninitialized). umockdev preloads its library
+# before ASan's (verify_asan_link_order=0); tests/sanitize/lsan.supp names the leaks of libraries, not ours.
 sanitize: deps
 	rm -rf build/san && mkdir -p build/san
 	tar -c --exclude=./build --exclude=./bin --exclude=./.git --exclude=./demo-session . | tar -x -C build/san
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
+	  UBSAN_OPTIONS=print_stacktrace=1 \
 	  $(MAKE) --no-print-directory -j$$(nproc) -C build/san SANITIZE=address,undefined CXXFLAGS=-O1 WERROR= test-run
 
 # make fuzz [FUZZ_SECONDS=300]: libFuzzer (clang, with AddressSanitizer and UBSan) on the parsers of user files, from
