@@ -99,13 +99,20 @@ std::string make_temp(const std::string& path) {
   return tmpl;
 }
 
-void write_atomic_impl(const std::string& path, const std::function<void(const std::string&)>& write, bool may_be_empty) {
+}  // namespace
+
+void remove_temps_now() {
+  for (auto& slot : live_temps)
+    if (char* p = slot.load()) ::unlink(p);
+}
+
+void write_atomic(const std::string& path, const std::function<void(const std::string&)>& write) {
   const std::string dir = parent_dir(path);
   const std::string tmp = make_temp(path);
   try {
     write(tmp);
     struct stat st;
-    if (!may_be_empty && (::stat(tmp.c_str(), &st) != 0 || st.st_size == 0))
+    if (::stat(tmp.c_str(), &st) != 0 || st.st_size == 0)
       throw Error(path, "", "nothing was written (is the disk full?)");
     fsync_path(tmp, O_RDWR);
     if (::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path, "", "cannot rename into place: " + errno_text());
@@ -115,16 +122,6 @@ void write_atomic_impl(const std::string& path, const std::function<void(const s
     throw;
   }
   fsync_path(dir, O_RDONLY);
-}
-}  // namespace
-
-void remove_temps_now() {
-  for (auto& slot : live_temps)
-    if (char* p = slot.load()) ::unlink(p);
-}
-
-void write_atomic(const std::string& path, const std::function<void(const std::string&)>& write) {
-  write_atomic_impl(path, write, false);
 }
 
 namespace {
@@ -147,9 +144,7 @@ void write_fd(const std::string& tmp, const std::string& path, const std::string
 }
 }  // namespace
 
-void write_bytes(const std::string& path, const std::string& bytes) {
-  write_atomic_impl(path, [&](const std::string& tmp) { write_fd(tmp, path, bytes); }, true);
-}
+void write_bytes(const std::string& path, const std::string& bytes) { write_all({{path, bytes}}); }
 
 void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<std::string> tmps;
