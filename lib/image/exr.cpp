@@ -78,25 +78,25 @@ void write_exr(const std::string& path, const Image& img, PixelFormat format) {
       header.channels().insert("B", Imf::Channel(pt));
       for (const auto& [k, v] : img.attrs) header.insert("rf:" + k, Imf::StringAttribute(v));
       Imf::StdOSStream os;
-      {
-      Imf::OutputFile file(os, header);
-      Imf::FrameBuffer fb;
-      const Imath::Box2i dw = header.dataWindow();
-      std::vector<half> halfs;
-      const char* names[3] = {"R", "G", "B"};
-      if (format == PixelFormat::half) {
-        halfs.resize(img.rgb.size());
-        for (size_t i = 0; i < img.rgb.size(); ++i) halfs[i] = half(img.rgb[i]);
-        for (int c = 0; c < 3; ++c)
-          fb.insert(names[c], Imf::Slice::Make(Imf::HALF, halfs.data() + c, dw, 3 * sizeof(half),
-                                               3 * sizeof(half) * img.width));
-      } else {
-        for (int c = 0; c < 3; ++c)
-          fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, img.rgb.data() + c, dw, 3 * sizeof(float),
-                                               3 * sizeof(float) * img.width));
-      }
-      file.setFrameBuffer(fb);
-      file.writePixels(img.height);
+      {  // the file is complete when it is destroyed
+        Imf::OutputFile file(os, header);
+        Imf::FrameBuffer fb;
+        const Imath::Box2i dw = header.dataWindow();
+        std::vector<half> halfs;
+        const char* names[3] = {"R", "G", "B"};
+        if (format == PixelFormat::half) {
+          halfs.resize(img.rgb.size());
+          for (size_t i = 0; i < img.rgb.size(); ++i) halfs[i] = half(img.rgb[i]);
+          for (int c = 0; c < 3; ++c)
+            fb.insert(names[c], Imf::Slice::Make(Imf::HALF, halfs.data() + c, dw, 3 * sizeof(half),
+                                                 3 * sizeof(half) * img.width));
+        } else {
+          for (int c = 0; c < 3; ++c)
+            fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, img.rgb.data() + c, dw, 3 * sizeof(float),
+                                                 3 * sizeof(float) * img.width));
+        }
+        file.setFrameBuffer(fb);
+        file.writePixels(img.height);
       }
       bytes = os.str();
     } catch (const std::exception& e) {
@@ -111,6 +111,10 @@ bool exr_complete(const std::string& path, int width, int height, std::string* w
     Imf::InputFile f(path.c_str());
     const Imath::Box2i dw = f.header().dataWindow();
     const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
+    if (width > 0 && (w != width || h != height)) {
+      if (why) *why = "is " + std::to_string(w) + "x" + std::to_string(h) + ", not " + std::to_string(width) + "x" + std::to_string(height);
+      return false;
+    }
     // A file cut short lacks its last block of pixels (they are written in order): decode the last row only.
     bool whole = f.isComplete();
     if (whole) {
@@ -130,10 +134,6 @@ bool exr_complete(const std::string& path, int width, int height, std::string* w
     }
     if (!whole) {
       if (why) *why = "is cut short (not all its pixels are there)";
-      return false;
-    }
-    if (width > 0 && (w != width || h != height)) {
-      if (why) *why = "is " + std::to_string(w) + "x" + std::to_string(h) + ", not " + std::to_string(width) + "x" + std::to_string(height);
       return false;
     }
     return true;
