@@ -13,7 +13,7 @@ SHELL := bash
 .SECONDARY:
 
 VERSION := 0.1.0
-PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2 pugixml libusb-1.0 libtiff-4
+PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2 pugixml libusb-1.0 libtiff-4 libola
 CXX ?= g++
 # what the code needs (kept when CXXFLAGS is given on the command line), then the user's flags
 WERROR ?= -Werror

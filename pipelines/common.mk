@@ -18,10 +18,15 @@ KERNEL ?= narrow
 # or an RTI .lp file) with the nearest recorded direction; hdr-sim: the virtual rig's camera takes a bracket of 8-bit
 # frames per direction (response curve, noise, saturation; EXPOSURES_MS), merged with the response that
 # hdr-merge --calibrate recovered from CAL_N brackets first (response.json).
-# rig-sim: the whole virtual rig: dmx-aim (DMX=sim, or sacn:HOST / artnet:HOST) points its calibrated heads
-# (RIG, calibrated first by calibrate.mk into calibration.json), hdr-shoot photographs the scene as the DMX side
-# left it, hdr-merge merges and divides the brightness out.
+# rig: the whole rig, real or virtual alike: the capture tool aims the calibrated heads (RIG, calibrated first by
+# calibrate.mk into calibration.json) over DMX (sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], ola[:UNIVERSE],
+# udmx, enttec[:SERIAL]), takes a bracket with RIG_CAMERA (sim: the virtual rig photographs SCENE as the DMX side
+# left it; gphoto2[:MODEL@PORT]; exec:CMD), merges it and divides the brightness out. rig-sim is CAMERA=rig with
+# RIG_CAMERA=sim. DRY_RUN=1: the first set planned and aimed, each aim printed, no shutter.
 CAMERA ?= sim
+RIG_CAMERA ?= sim
+KEEP_ALIVE_S ?= 1
+DRY_RUN ?=
 EXPOSURES_MS ?= 20,80,200,1000
 # hdr-shoot goes on below the shortest exposure while highlights saturate, down to this
 MIN_EXPOSURE_MS ?= 0.25
@@ -52,9 +57,13 @@ else ifeq ($(CAMERA),hdr-sim)
 capture = flock rig.lock $(RF_ROOT)/pipelines/capture-hdr $(BIN) $(SCENE) $(KERNEL) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(MIN_EXPOSURE_MS) \
   response.json $(1) $(2) $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json
-else ifeq ($(CAMERA),rig-sim)
-capture = flock rig.lock $(RF_ROOT)/pipelines/capture-rig $(BIN) $(SCENE) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(MIN_EXPOSURE_MS) \
-  $(DMX) $(1) $(2) $(3)
+else ifneq ($(filter rig rig-sim,$(CAMERA)),)
+RIG_CAMERA_ARG := $(if $(filter sim,$(RIG_CAMERA)),sim:$(SCENE),$(RIG_CAMERA))
+# the capture tool takes the rig's lock itself; the field's brackets in shots/<id>/, another folder's beside it
+rig_capture = $(BIN)/capture $(1) --images $(2) --shots $(if $(filter images,$(2)),shots,$(2)-shots) --rig rig/rig.json \
+  --camera '$(RIG_CAMERA_ARG)' --dmx $(DMX) --keep-alive-s $(KEEP_ALIVE_S) --exposures-ms $(EXPOSURES_MS) \
+  --min-exposure-ms $(MIN_EXPOSURE_MS) --width $(WIDTH) --height $(HEIGHT)
+capture = $(call rig_capture,$(1),$(2)) --plan $(patsubst %capture.json,%plan.json,$(3)) -o $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
 else
 capture = flock rig.lock $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
@@ -99,7 +108,7 @@ $(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE)
 $(SESSION)/calibration/set.json:
 	@mkdir -p $(@D)
 	$(step) $(BIN)/fixed-pattern -n $(CAL_N) --seed 7 -o calibration/set.json
-ifeq ($(CAMERA),rig-sim)
+ifneq ($(filter rig rig-sim,$(CAMERA)),)
 # the rig: its heads copied in (with their fixture files), its geometry calibrated (section 5.2), and the response
 # from brackets taken through it
 $(SESSION)/rig/rig.json: $(RIG)
@@ -108,10 +117,15 @@ $(SESSION)/rig/rig.json: $(RIG)
 $(SESSION)/calibration.json:
 	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) STEP_DEG=$(CAL_STEP_DEG)
 $(SESSION)/response.json: $(SESSION)/calibration/set.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
-	$(step) bash -c 'flock rig.lock $(RF_ROOT)/pipelines/capture-rig $(BIN) $(SCENE) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) \
-	  $(MIN_EXPOSURE_MS) $(DMX) \
-	  calibration/set.json calibration/images calibration/capture.json no && \
+	$(step) bash -c '$(call rig_capture,calibration/set.json,calibration/images) --no-merge && \
 	  $(BIN)/hdr-merge --calibrate calibration/images-shots/*/bracket.json -o response.json'
+# DRY_RUN=1: the first set, planned and aimed, each aim printed; nothing photographed
+dry-run: $(FIRST_SET) $(SESSION)/calibration.json $(SESSION)/rig/rig.json
+	cd $(SESSION) && $(call rig_capture,$(call in_session,$<),images) --dry-run
+ifeq ($(DRY_RUN),1)
+.DEFAULT_GOAL := dry-run
+endif
+.PHONY: dry-run
 else
 $(SESSION)/response.json: $(SESSION)/calibration/set.json
 	$(step) bash -c 'for id in $$(jq -r ".directions[].id" calibration/set.json); do \

@@ -172,7 +172,7 @@ with open(sys.argv[3], "w") as f:
   assert_one_line_error dmx-aim overlap.json "share DMX channels"
   run --separate-stderr dmx-aim --theta-deg 40 --dmx dmx512 -o x.json
   [ "$status" -eq 1 ]
-  [[ "$stderr" == *'"dmx512" is not sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], udmx or enttec[:SERIAL]'* ]]
+  [[ "$stderr" == *'"dmx512" is not sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], ola[:UNIVERSE], udmx or enttec[:SERIAL]'* ]]
   cmp rig-state.json before.json
   [ ! -e x.json ]
 }

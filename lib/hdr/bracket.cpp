@@ -54,6 +54,46 @@ Image8 read_frame(const std::string& path) {
   throw Error(path, "", "is not a frame hdr-merge reads (8-bit .png or .jpg; linear: 16-bit .png or .tif, .exr)");
 }
 
+Image merge_bracket(const std::string& path, const Bracket& b, const Response& r, double scale, MergeStats* st) {
+  Image img;
+  if (!b.frames.empty() && is_linear_frame(b.frames[0].file)) {
+    std::vector<Image> values;
+    std::vector<double> sat;
+    for (const auto& f : b.frames) {
+      if (!is_linear_frame(f.file)) throw Error(f.file, "", "is 8-bit, the bracket's first frame linear: do not mix them");
+      double s = 0;
+      values.push_back(read_linear_frame(f.file, &s));
+      sat.push_back(s);
+      if (values.back().width != values[0].width || values.back().height != values[0].height)
+        throw Error(f.file, "", "is not the size of the bracket's first frame");
+    }
+    std::vector<LinearFrame> lf;
+    for (size_t i = 0; i < values.size(); ++i) lf.push_back({&values[i], b.frames[i].exposure_s, sat[i]});
+    img = merge_linear(lf, st);
+  } else {
+    std::vector<Image8> codes;
+    for (const auto& f : b.frames) {
+      codes.push_back(read_frame(f.file));
+      if (codes.back().width != codes[0].width || codes.back().height != codes[0].height)
+        throw Error(f.file, "", "is not the size of the bracket's first frame");
+    }
+    std::vector<Frame> frames;
+    for (size_t i = 0; i < codes.size(); ++i) frames.push_back({&codes[i], b.frames[i].exposure_s});
+    img = merge_robertson(frames, r, st);
+  }
+  if (scale != 1)
+    for (float& v : img.rgb) v = static_cast<float>(v / scale);
+  const json& d = b.doc;
+  if (d.contains("theta_rad")) img.attrs["theta_rad"] = attr_number(d["theta_rad"]);
+  if (d.contains("phi_rad")) img.attrs["phi_rad"] = attr_number(d["phi_rad"]);
+  if (d.contains("kernel")) img.attrs["kernel"] = d["kernel"];
+  img.attrs["camera"] = d["camera"];
+  img.attrs["bracket"] = path;
+  img.attrs["saturated_pixels"] = std::to_string(st->saturated);
+  img.attrs["underexposed_pixels"] = std::to_string(st->underexposed);
+  return img;
+}
+
 json response_to_json(const Calibration& cal, int brackets) {
   json inv = json::array();
   for (const auto& ch : cal.response.inv) inv.push_back(std::vector<double>(ch.begin(), ch.end()));

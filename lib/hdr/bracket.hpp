@@ -27,6 +27,12 @@ Image8 read_frame(const std::string& path);
 bool is_linear_frame(const std::string& path);
 Image read_linear_frame(const std::string& path, double* saturation);
 
+// One bracket as one linear image: 8-bit frames through the response (Robertson), linear frames (16-bit PNG, TIFF,
+// OpenEXR) with none; divided by `scale` (the calibration's brightness factor); the bracket's direction, kernel and
+// camera, its path, and the counts of clipped pixels go into the image's attributes. Frames of another size than
+// the first, or 8-bit among linear ones, are an error naming the frame.
+Image merge_bracket(const std::string& path, const Bracket& b, const Response& r, double scale, MergeStats* stats);
+
 json response_to_json(const Calibration& cal, int brackets);
 Response read_response(const std::string& path);
 

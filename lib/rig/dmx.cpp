@@ -6,9 +6,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/error.hpp"
+#include "rig/dmx_ola.hpp"
 #include "rig/dmx_usb.hpp"
 
 namespace rf {
@@ -69,29 +72,40 @@ std::vector<uint8_t> artdmx_packet(const Universe& u, int port_address, uint8_t 
 
 DmxTarget parse_dmx_target(const std::string& spec) {
   DmxTarget t;
+  t.spec = spec;
   if (spec == "sim" || spec.rfind("sim:", 0) == 0) return t;
   if (spec == "udmx") { t.kind = DmxTarget::udmx; return t; }
   if (spec == "enttec" || spec.rfind("enttec:", 0) == 0) {
     t.kind = DmxTarget::enttec, t.host = spec.size() > 7 ? spec.substr(7) : "";
     return t;
   }
+  const std::string expected = "\"" + spec + "\" is not sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], ola[:UNIVERSE], udmx or enttec[:SERIAL]";
+  auto number = [&](const std::string& text) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != 0 || v < 0 || v > 2147483647) throw Error("", "--dmx", expected + " (the universe is a number)");
+    return static_cast<int>(v);
+  };
+  if (spec == "ola" || spec.rfind("ola:", 0) == 0) {
+    t.kind = DmxTarget::ola;
+    if (spec.size() > 4) t.universe = number(spec.substr(4));
+    return t;
+  }
   const auto colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   if ((kind != "sacn" && kind != "artnet") || colon == std::string::npos || colon + 1 == spec.size())
-    throw Error("", "--dmx", "\"" + spec + "\" is not sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], udmx or enttec[:SERIAL]");
+    throw Error("", "--dmx", expected);
   t.kind = kind == "sacn" ? DmxTarget::sacn : DmxTarget::artnet;
   std::string rest = spec.substr(colon + 1);
   t.universe = t.kind == DmxTarget::sacn ? 1 : 0;
   const auto c2 = rest.rfind(':');
-  if (c2 != std::string::npos) t.universe = std::atoi(rest.substr(c2 + 1).c_str()), rest = rest.substr(0, c2);
+  if (c2 != std::string::npos) t.universe = number(rest.substr(c2 + 1)), rest = rest.substr(0, c2);
   t.host = rest;
   return t;
 }
 
-void send_dmx(const DmxTarget& t, const Universe& u, uint8_t sequence) {
-  if (t.kind == DmxTarget::sim) return;
-  if (t.kind == DmxTarget::udmx) return send_udmx(u);
-  if (t.kind == DmxTarget::enttec) return send_enttec(u, t.host);
+namespace {
+void send_udp(const DmxTarget& t, const Universe& u, uint8_t sequence) {
   std::array<uint8_t, 16> cid{{'r', 'f', '-', 'd', 'm', 'x', '-', 'a', 'i', 'm', 0, 0, 0, 0, 0, 1}};
   const std::vector<uint8_t> p = t.kind == DmxTarget::sacn ? e131_packet(u, t.universe, sequence, cid, "rf dmx-aim")
                                                            : artdmx_packet(u, t.universe, sequence);
@@ -110,6 +124,66 @@ void send_dmx(const DmxTarget& t, const Universe& u, uint8_t sequence) {
   close(fd);
   freeaddrinfo(res);
   if (n != static_cast<ssize_t>(p.size())) throw Error(t.host, "", std::string("cannot send the DMX frame: ") + std::strerror(err));
+}
+}  // namespace
+
+DmxLink::DmxLink(const DmxTarget& t, uint8_t sequence, double keep_alive_s)
+    : t_(t), keep_alive_s_(keep_alive_s), sequence_(sequence) {
+  if (t_.kind == DmxTarget::ola) ola_ = ola_connect(t_.universe);
+  if (t_.needs_refresh() && keep_alive_s_ > 0) thread_ = std::thread([this] { keep_alive(); });
+}
+
+DmxLink::~DmxLink() {
+  {
+    std::lock_guard<std::mutex> g(m_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void DmxLink::put(const Universe& u, uint8_t sequence) {
+  switch (t_.kind) {
+    case DmxTarget::sim: return;
+    case DmxTarget::udmx: return send_udmx(u);
+    case DmxTarget::enttec: return send_enttec(u, t_.host);
+    case DmxTarget::ola: return ola_send(*ola_, u);
+    case DmxTarget::sacn:
+    case DmxTarget::artnet: return send_udp(t_, u, sequence);
+  }
+}
+
+void DmxLink::send(const Universe& u) {
+  check();
+  std::lock_guard<std::mutex> g(m_);
+  const uint8_t next = static_cast<uint8_t>(sequence_ + 1);
+  put(u, next);  // throws: nothing changes
+  sequence_ = next, last_ = u, sent_ = true;
+}
+
+void DmxLink::check() {
+  std::lock_guard<std::mutex> g(m_);
+  if (!failure_.empty()) throw Error(t_.spec, "", "the DMX frame was not kept alive: " + failure_);
+}
+
+uint8_t DmxLink::sequence() const {
+  std::lock_guard<std::mutex> g(m_);
+  return sequence_;
+}
+
+void DmxLink::keep_alive() {
+  std::unique_lock<std::mutex> g(m_);
+  while (!stop_) {
+    cv_.wait_for(g, std::chrono::duration<double>(keep_alive_s_), [this] { return stop_; });
+    if (stop_ || !sent_ || !failure_.empty()) continue;
+    try {
+      const uint8_t next = static_cast<uint8_t>(sequence_ + 1);
+      send_udp(t_, last_, next);
+      sequence_ = next;
+    } catch (const std::exception& e) {
+      failure_ = e.what();
+    }
+  }
 }
 
 }  // namespace rf

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 
 namespace rf {
 
@@ -114,6 +115,46 @@ PlanCost plan_cost(const std::vector<PlanShot>& p, const CaptureTimes& t) {
   PlanCost c;
   for (const auto& s : p) c.move_s += s.move_s, c.exposure_s += t.exposure_s, c.download_s += t.download_s;
   return c;
+}
+
+namespace {
+json cost_json(const PlanCost& c) {
+  return {{"move_s", c.move_s}, {"exposure_s", c.exposure_s}, {"download_s", c.download_s}, {"total_s", c.total()}};
+}
+void add(PlanCost& a, const PlanCost& b) { a.move_s += b.move_s, a.exposure_s += b.exposure_s, a.download_s += b.download_s; }
+}  // namespace
+
+json plan_document(const DirectionSet& set, const std::string& set_path, const RigCalibration& cal, const Rig& rig,
+                   RigState state, const PlanScope& scope, const CaptureTimes& times) {
+  // groups of directions captured together, in the order they are captured
+  std::map<int, std::vector<size_t>> groups;
+  for (size_t i = 0; i < set.ids.size(); ++i) {
+    const int it = scope.by_iteration ? set.inserted[i] : 0;
+    if ((scope.only_iteration < 0 || set.inserted[i] == scope.only_iteration) && (scope.missing.empty() || !file_exists(scope.missing + "/" + std::to_string(set.ids[i]) + ".exr")))
+      groups[it].push_back(i);
+  }
+  if (groups.empty() && !scope.missing.empty()) groups[0];  // every image there: nothing to plan
+  if (groups.empty()) throw Error(set_path, "directions", "has none of iteration " + std::to_string(scope.only_iteration));
+  RigState given_state = state;
+  PlanCost given, ordered;
+  json shots = json::array();
+  for (const auto& [group, idx] : groups) {
+    std::vector<Vec3> dirs;
+    for (size_t i : idx) dirs.push_back(set.dirs[i]);
+    const auto g = with_file(set_path, [&] { return plan_as_given(cal, rig, dirs, given_state); });
+    const auto o = with_file(set_path, [&] { return plan_ordered(cal, rig, dirs, state); });
+    add(given, plan_cost(g, times)), add(ordered, plan_cost(o, times));
+    for (const auto& s : g) given_state.heads[s.head].pan_deg = s.pan_deg, given_state.heads[s.head].tilt_deg = s.tilt_deg;
+    for (const auto& s : o) {
+      state.heads[s.head].pan_deg = s.pan_deg, state.heads[s.head].tilt_deg = s.tilt_deg;
+      shots.push_back({{"id", set.ids[idx[s.index]]}, {"iteration", set.inserted[idx[s.index]]}, {"head", rig.heads[s.head].name},
+                       {"pan_deg", s.pan_deg}, {"tilt_deg", s.tilt_deg}, {"move_s", s.move_s}});
+    }
+  }
+  json doc{{"schema", "rf/plan/1"}, {"set", set_path}, {"groups", groups.size()}, {"shots", shots},
+               {"as_given", cost_json(given)}, {"ordered", cost_json(ordered)},
+               {"per_bracket", {{"exposure_s", times.exposure_s}, {"download_s", times.download_s}}}};
+  return doc;
 }
 
 }  // namespace rf

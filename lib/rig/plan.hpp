@@ -2,7 +2,11 @@
 // the heads travel least; and the rig time it costs: moves (the slower axis at the head's speed), settles,
 // exposures and downloads.
 #pragma once
+#include <string>
 #include <vector>
+
+#include "core/manifest.hpp"
+#include "sphere/direction_set.hpp"
 
 #include "rig/calibration.hpp"
 #include "rig/rig_setup.hpp"
@@ -34,5 +38,16 @@ std::vector<PlanShot> plan_as_given(const RigCalibration& c, const Rig& rig, con
 std::vector<PlanShot> plan_ordered(const RigCalibration& c, const Rig& rig, const std::vector<Vec3>& dirs,
                                    const RigState& start);
 PlanCost plan_cost(const std::vector<PlanShot>& p, const CaptureTimes& t);
+
+// Which directions of a set a plan takes, and how.
+struct PlanScope {
+  int only_iteration = -1;   // only the directions this iteration inserted (-1: all)
+  std::string missing;       // only those without an image <missing>/<id>.exr yet ("" = all)
+  bool by_iteration = false; // each iteration's directions in turn, as an adaptive session takes them
+};
+// rf/plan/1 without its producer: the shots in order (id, iteration, head, pan, tilt, move), the rig time as given
+// and ordered. Errors name set_path.
+json plan_document(const DirectionSet& set, const std::string& set_path, const RigCalibration& cal, const Rig& rig,
+                   RigState state, const PlanScope& scope, const CaptureTimes& times);
 
 }  // namespace rf

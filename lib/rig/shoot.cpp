@@ -59,6 +59,8 @@ Shot shoot_exec(const std::string& cmd, const ShotRequest& req) {
     setenv("RF_KERNEL", req.kernel.c_str(), 1);
     setenv("RF_EXPOSURE_S", num(req.exposures_s[k]).c_str(), 1);
     setenv("RF_OUT", tmp.c_str(), 1);
+    setenv("RF_ID", std::to_string(req.id).c_str(), 1);
+    setenv("RF_FRAME", std::to_string(req.first_frame + k).c_str(), 1);
     const int rc = std::system(cmd.c_str());
     if (rc != 0 || !file_exists(tmp)) {
       std::remove(tmp.c_str());

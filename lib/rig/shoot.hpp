@@ -2,7 +2,8 @@
 //   sim[:SCENE]   the virtual rig renders SCENE for the light, and its camera (camera.hpp) exposes it
 //   replay:PATH   the nearest recorded direction of a dense data set as the radiance, exposed the same way
 //   exec:CMD      an external renderer: CMD runs once per frame with RF_THETA_RAD, RF_PHI_RAD, RF_KERNEL,
-//                 RF_EXPOSURE_S and RF_OUT (the PNG to write) in its environment
+//                 RF_EXPOSURE_S, RF_ID (the direction's id), RF_FRAME (the frame's number in the bracket) and RF_OUT
+//                 (the PNG to write) in its environment
 // (gphoto2: the real camera, in gphoto.hpp.)
 #pragma once
 #include <functional>

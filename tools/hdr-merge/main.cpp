@@ -1,7 +1,6 @@
 // hdr-merge: a bracket of 8-bit frames as one linear HDR image (Robertson, Borman and Stevenson 2003, as the paper
 // used through pfstools); --calibrate: the camera response from a set of brackets.
 #include <cstdio>
-#include <functional>
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
@@ -30,48 +29,22 @@ int main(int argc, char** argv) {
       ->check(rf::positive())->capture_default_str();
   tool.app.add_option("-o,--output", out, "merged image (OpenEXR), or with --calibrate the response (- = stdout)")
       ->required();
-  // the merged image's record and output, for both kinds of frames
-  std::function<void(rf::Image&, const rf::MergeStats&)> finish;
   return tool.run(argc, argv, [&] {
     std::vector<rf::Bracket> brackets;
     for (const auto& p : in) brackets.push_back(rf::read_bracket(p));
-    finish = [&](rf::Image& img, const rf::MergeStats& st) {
-      if (scale != 1)
-        for (float& v : img.rgb) v = static_cast<float>(v / scale);
-      const rf::json& d = brackets[0].doc;
-      if (d.contains("theta_rad")) img.attrs["theta_rad"] = rf::attr_number(d["theta_rad"]);
-      if (d.contains("phi_rad")) img.attrs["phi_rad"] = rf::attr_number(d["phi_rad"]);
-      if (d.contains("kernel")) img.attrs["kernel"] = d["kernel"];
-      img.attrs["camera"] = d["camera"];
-      img.attrs["bracket"] = in[0];
-      img.attrs["saturated_pixels"] = std::to_string(st.saturated);
-      img.attrs["underexposed_pixels"] = std::to_string(st.underexposed);
+    if (!calibrate) {
+      if (in.size() != 1) throw rf::UsageError("", "merge one bracket at a time (several are for --calibrate)");
+      const rf::Response r = response_path.empty() ? rf::linear_response() : rf::read_response(response_path);
+      rf::MergeStats st;
+      const rf::Image img = rf::merge_bracket(in[0], brackets[0], r, scale, &st);
       rf::write_exr(out, img, rf::PixelFormat::float32);  // notes only after the output is there: a failure is one line
       if (st.saturated || st.underexposed)
         std::fprintf(stderr, "hdr-merge: %s: %ld pixels saturated in every frame (the shortest exposure used), %ld black in "
                              "every frame (the longest used), of %ld\n", in[0].c_str(), st.saturated, st.underexposed, st.pixels);
-    };
-    // linear frames (16-bit PNG, OpenEXR) need no response: the estimator with f^-1 the identity
-    if (!brackets[0].frames.empty() && rf::is_linear_frame(brackets[0].frames[0].file)) {
-      if (calibrate) throw rf::Error(in[0], "frames", "are linear (16-bit or OpenEXR): they need no response");
-      if (in.size() != 1) throw rf::UsageError("", "merge one bracket at a time (several are for --calibrate)");
-      std::vector<rf::Image> values;
-      std::vector<double> sat;
-      for (const auto& f : brackets[0].frames) {
-        if (!rf::is_linear_frame(f.file)) throw rf::Error(f.file, "", "is 8-bit, the bracket's first frame linear: do not mix them");
-        double s = 0;
-        values.push_back(rf::read_linear_frame(f.file, &s));
-        sat.push_back(s);
-        if (values.back().width != values[0].width || values.back().height != values[0].height)
-          throw rf::Error(f.file, "", "is not the size of the bracket's first frame");
-      }
-      std::vector<rf::LinearFrame> lf;
-      for (size_t i = 0; i < values.size(); ++i) lf.push_back({&values[i], brackets[0].frames[i].exposure_s, sat[i]});
-      rf::MergeStats st;
-      rf::Image img = rf::merge_linear(lf, &st);
-      finish(img, st);
       return;
     }
+    if (!brackets[0].frames.empty() && rf::is_linear_frame(brackets[0].frames[0].file))
+      throw rf::Error(in[0], "frames", "are linear (16-bit or OpenEXR): they need no response");
     // every frame's codes, kept for the merge (and for every bracket when calibrating)
     std::vector<std::vector<rf::Image8>> codes(brackets.size());
     std::vector<std::vector<rf::Frame>> frames(brackets.size());
@@ -85,26 +58,18 @@ int main(int argc, char** argv) {
       }
       if (b == 0) for (const auto& f : brackets[b].frames) all_exposures.push_back(f.exposure_s);
     }
-    if (calibrate) {
-      const rf::Calibration cal = rf::with_file(in[0], [&] {
-        return rf::calibrate_robertson(frames, max_iterations, tolerance, smoothness);
-      });
-      rf::json doc = rf::response_to_json(cal, static_cast<int>(brackets.size()));
-      doc["exposure_ratios_equal"] = rf::equal_ratios(all_exposures);
-      doc["producer"] = rf::producer(tool.name(), tool.args(), in);
-      rf::write_manifest(out, doc, "response");
-      if (doc["exposure_ratios_equal"])
-        std::fprintf(stderr, "hdr-merge: %s: the exposures step by one ratio: the response is only weakly determined "
-                             "(take unequal steps, such as 20, 80, 200, 1000 ms)\n", in[0].c_str());
-      if (!cal.converged)
-        std::fprintf(stderr, "hdr-merge: %s: not converged after %d updates (last change %.2g)\n", in[0].c_str(),
-                     cal.iterations, cal.change);
-      return;
-    }
-    if (in.size() != 1) throw rf::UsageError("", "merge one bracket at a time (several are for --calibrate)");
-    const rf::Response r = response_path.empty() ? rf::linear_response() : rf::read_response(response_path);
-    rf::MergeStats st;
-    rf::Image img = rf::merge_robertson(frames[0], r, &st);
-    finish(img, st);
+    const rf::Calibration cal = rf::with_file(in[0], [&] {
+      return rf::calibrate_robertson(frames, max_iterations, tolerance, smoothness);
+    });
+    rf::json doc = rf::response_to_json(cal, static_cast<int>(brackets.size()));
+    doc["exposure_ratios_equal"] = rf::equal_ratios(all_exposures);
+    doc["producer"] = rf::producer(tool.name(), tool.args(), in);
+    rf::write_manifest(out, doc, "response");
+    if (doc["exposure_ratios_equal"])
+      std::fprintf(stderr, "hdr-merge: %s: the exposures step by one ratio: the response is only weakly determined "
+                           "(take unequal steps, such as 20, 80, 200, 1000 ms)\n", in[0].c_str());
+    if (!cal.converged)
+      std::fprintf(stderr, "hdr-merge: %s: not converged after %d updates (last change %.2g)\n", in[0].c_str(),
+                   cal.iterations, cal.change);
   });
 }

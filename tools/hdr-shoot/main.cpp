@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   tool.app.add_option("--read-noise", req.camera.read_noise, "sim: read noise, electrons")
       ->check(rf::non_negative())->capture_default_str();
   tool.app.add_option("--seed", req.camera.seed, "sim: noise seed")->capture_default_str();
+  tool.app.add_option("--first-frame", req.first_frame, "number the frames from this (sim: the noise of frame k is "
+                      "seeded by the camera's seed, the id and k)")->check(CLI::Range(0, 65535))->capture_default_str();
   tool.app.add_option("--rig", req.rig, "sim: light the scene as the DMX side left the virtual rig (rf/rig/1) ...");
   tool.app.add_option("--rig-state", req.rig_state, "... in this state (rf/rig-state/1, written by dmx-aim)");
   tool.app.add_option("--out-dir", out_dir, "folder for the frames (frame-<k>.png)");

@@ -1,0 +1,217 @@
+#include "capture/capture.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/manifest.hpp"
+#include "core/progress.hpp"
+#include "hdr/bracket.hpp"
+#include "image/exr.hpp"
+#include "rig/aim.hpp"
+#include "rig/gphoto.hpp"
+#include "rig/plan.hpp"
+#include "rig/shoot.hpp"
+#include "sphere/direction_set.hpp"
+
+namespace rf {
+
+namespace {
+
+// The rig's lock for the whole step (flock: released by the kernel when the process ends, however it ends).
+class RigLock {
+ public:
+  RigLock(const std::string& path, const std::string& tool) {
+    fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error(path, "", std::string("cannot open the rig lock: ") + std::strerror(errno));
+    if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+    std::fprintf(stderr, "%s: %s: another capture holds the rig; waiting for it\n", tool.c_str(), path.c_str());
+    if (flock(fd_, LOCK_EX) != 0) throw Error(path, "", std::string("cannot lock the rig: ") + std::strerror(errno));
+  }
+  ~RigLock() { close(fd_); }
+
+ private:
+  int fd_ = -1;
+};
+
+void wait_s(double s) {
+  if (s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s));
+}
+
+// A bracket already taken: its manifest is valid and every frame it lists is there.
+bool bracket_complete(const std::string& path) {
+  if (!file_exists(path)) return false;
+  try {
+    for (const auto& f : read_bracket(path).frames)
+      if (!file_exists(f.file)) return false;
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string ids_list(const std::vector<int>& ids) {
+  std::string s;
+  for (size_t k = 0; k < ids.size() && k < 10; ++k) s += (k ? " " : "") + std::to_string(ids[k]);
+  return ids.size() > 10 ? s + " ..." : s;
+}
+
+}  // namespace
+
+void capture(const CaptureRequest& req, const std::string& tool, const std::vector<std::string>& args) {
+  const bool sim = req.camera == "sim" || req.camera.rfind("sim:", 0) == 0;
+  const bool gphoto = req.camera.rfind("gphoto2", 0) == 0;
+  if (!sim && !gphoto && req.camera.rfind("exec:", 0) != 0)
+    throw UsageError("--camera", "is \"" + req.camera + "\"; expected sim[:SCENE], exec:CMD or gphoto2[:MODEL@PORT]");
+  const DmxTarget target = parse_dmx_target(req.dmx);
+  const RigLock lock(req.lock, tool);
+  const DirectionSet set = read_set(req.set_path);
+  const Rig rig = read_rig(req.rig);
+  const RigCalibration cal = read_calibration(req.calibration);
+  RigState state = read_rig_state(req.state, rig);
+  const Response response = req.merge && !req.dry_run ? read_response(req.response) : linear_response();
+  for (double t : req.exposures_s)
+    if (!flicker_safe(t))
+      std::fprintf(stderr, "%s: --exposures-ms: %g ms is not a multiple of 20 ms: 50 Hz mains flicker may show\n",
+                   tool.c_str(), t * 1000);
+
+  // the order: the plan kept beside the record (made now for the directions still without an image), then any other
+  std::vector<int> order;
+  std::map<int, std::string> plan_head;
+  if (!req.plan.empty()) {
+    if (!file_exists(req.plan)) {
+      PlanScope scope;
+      scope.missing = req.images;
+      CaptureTimes times;
+      times.exposure_s = 0;
+      for (double t : req.exposures_s) times.exposure_s += t;
+      json doc = plan_document(set, req.set_path, cal, rig, state, scope, times);
+      doc["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration});
+      write_manifest(req.plan, doc, "plan");
+    }
+    for (const auto& s : read_manifest(req.plan, "plan")["shots"]) order.push_back(s["id"]), plan_head[s["id"]] = s["head"];
+  }
+  std::set<int> seen(order.begin(), order.end());
+  for (int id : set.ids)
+    if (seen.insert(id).second) order.push_back(id);
+  std::map<int, size_t> index;
+  for (size_t i = 0; i < set.ids.size(); ++i) index[set.ids[i]] = i;
+
+  DmxLink link(target, static_cast<uint8_t>(state.sequence), req.keep_alive_s);
+  bool first_aim = true;
+  std::vector<int> clipped, extended;
+  int merged = 0, taken = 0;
+  std::error_code ec;
+  std::filesystem::create_directories(req.images, ec);
+  if (ec) throw Error(req.images, "", "cannot create the folder: " + ec.message());
+  Progress progress(tool, "directions", order.size(), false);
+  for (size_t k = 0; k < order.size(); ++k) {
+    progress.update(k);
+    const int id = order[k];
+    if (!index.count(id)) throw Error(req.plan, "shots", "names id " + std::to_string(id) + ", which " + req.set_path + " has not");
+    const size_t i = index[id];
+    const std::string image = req.images + "/" + std::to_string(id) + ".exr";
+    if (req.merge && keep_existing_image(tool, image, gphoto ? 0 : req.width, gphoto ? 0 : req.height)) continue;
+    const std::string dir = req.shots + "/" + std::to_string(id);
+    const std::string aim_path = dir + "/aim.json", bracket_path = dir + "/bracket.json";
+    std::string kernel = set.kernels[i].empty() ? "narrow" : set.kernels[i];
+    if (req.dry_run || !bracket_complete(bracket_path)) {
+      std::filesystem::create_directories(dir, ec);
+      if (ec) throw Error(dir, "", "cannot create the folder: " + ec.message());
+      const std::string head = plan_head.count(id) ? plan_head[id] : "";
+      const AimResult a = with_file(req.set_path, [&] {
+        return aim_rig(rig, req.rig, cal, req.calibration, state, set.dirs[i], kernel, head);
+      });
+      link.send(state.universe);  // the state is written only once the frame is out
+      state.sequence = link.sequence();
+      write_rig_state(req.state, rig, state);
+      // a network receiver that heard nothing between two processes may have let the heads go to their fail-safe
+      double settle = a.settle_s;
+      if (first_aim && link.may_have_lapsed()) settle = std::max(settle, worst_travel_s(rig));
+      first_aim = false;
+      if (target.kind != DmxTarget::sim) wait_s(settle);
+      if (req.dry_run) {
+        std::printf("%s: id %d: theta %.2f phi %.2f deg: %s pan %.2f tilt %.2f deg, iris %.0f%%%s, waited %.2f s (dry run: "
+                    "no shutter)\n", tool.c_str(), id, theta_of(set.dirs[i]) * 180 / M_PI, phi_of(set.dirs[i]) * 180 / M_PI,
+                    rig.heads[a.head].name.c_str(), state.heads[a.head].pan_deg, state.heads[a.head].tilt_deg,
+                    a.record["iris_percent"].get<double>(), a.record["frost"].get<bool>() ? ", frost" : "", settle);
+        std::fflush(stdout);
+        continue;
+      }
+      json aim = a.record;
+      aim["dmx"] = req.dmx, aim["sequence"] = state.sequence, aim["id"] = id;
+      aim["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration});
+      write_manifest(aim_path, aim, "aim");
+      ShotRequest sr;
+      sr.dir = set.dirs[i], sr.kernel = kernel, sr.id = id, sr.out_dir = dir;
+      sr.width = req.width, sr.height = req.height, sr.camera = req.camera_model;
+      sr.exposures_s = req.exposures_s;
+      if (sim) sr.rig = req.rig, sr.rig_state = req.state;
+      std::vector<std::string> added;
+      const Shot shot = shoot_until_unclipped([&](const ShotRequest& r) {
+        link.check();  // a frame that lapsed during the settle or an earlier exposure: the light is not known
+        return gphoto ? gphoto_shoot(req.camera, r) : shoot(req.camera, r);
+      }, sr, req.min_exposure_s, &added);
+      link.check();
+      if (!added.empty()) extended.push_back(id);
+      json frames = json::array();
+      for (const auto& f : shot.frames) frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
+      json doc{{"schema", "rf/bracket/1"}, {"camera", req.camera}, {"id", id}, {"kernel", kernel},
+               {"theta_rad", theta_of(shot.lit_dir)}, {"phi_rad", phi_of(shot.lit_dir)}, {"frames", frames}};
+      doc["producer"] = producer(tool, args, {req.set_path, aim_path});
+      write_manifest(bracket_path, doc, "bracket");
+      ++taken;
+    }
+    if (!req.merge) continue;
+    const double brightness = read_manifest(aim_path, "aim")["brightness"];
+    MergeStats st;
+    const Image img = with_file(bracket_path, [&] {
+      return merge_bracket(bracket_path, read_bracket(bracket_path), response, brightness, &st);
+    });
+    write_exr(image, img, PixelFormat::float32);
+    ++merged;
+    if (st.saturated) clipped.push_back(id);
+  }
+  progress.update(order.size());
+  if (!extended.empty())
+    std::fprintf(stderr, "%s: %zu of %d brackets went on below the shortest exposure given, down to at most %g ms, where "
+                         "highlights saturated (ids %s)\n", tool.c_str(), extended.size(), taken, req.min_exposure_s * 1000,
+                 ids_list(extended).c_str());
+  if (!clipped.empty())
+    std::fprintf(stderr, "%s: %zu of %d images have pixels saturated in every frame (ids %s): their highlights are clipped; "
+                         "allow shorter exposures (MIN_EXPOSURE_MS) or stop the lens down\n", tool.c_str(), clipped.size(),
+                 merged, ids_list(clipped).c_str());
+  if (req.dry_run || !req.merge || req.record.empty()) return;
+  // the manifest, last: its presence means every image is there
+  json images = json::array();
+  int w = 0, h = 0;
+  for (size_t i = 0; i < set.ids.size(); ++i) {
+    const std::string file = req.images + "/" + std::to_string(set.ids[i]) + ".exr";
+    const auto [iw, ih] = exr_size(file);
+    if (i == 0) w = iw, h = ih;
+    if (iw != w || ih != h)
+      throw Error(file, "", "is " + std::to_string(iw) + "x" + std::to_string(ih) + ", the first image " + std::to_string(w) +
+                                "x" + std::to_string(h) + ": the camera changed its size mid-session");
+    json e{{"id", set.ids[i]}, {"file", file}, {"theta_rad", theta_of(set.dirs[i])}, {"phi_rad", phi_of(set.dirs[i])}};
+    if (!set.kernels[i].empty()) e["kernel"] = set.kernels[i];
+    images.push_back(e);
+  }
+  json doc{{"schema", "rf/capture/1"}, {"camera", "rig:" + req.camera + " (dmx " + req.dmx + ")"},
+           {"kernel", set.kernels.empty() || set.kernels[0].empty() ? "narrow" : set.kernels[0]}, {"width", w}, {"height", h},
+           {"set", req.set_path}, {"images", images}};
+  doc["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration, req.response});
+  write_manifest(req.record, doc, "capture");
+}
+
+}  // namespace rf
