@@ -22,9 +22,11 @@ KERNEL ?= narrow
 # calibrate.mk into calibration.json) over DMX (sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], ola[:UNIVERSE],
 # udmx, enttec[:SERIAL]), takes a bracket with RIG_CAMERA (sim: the virtual rig photographs SCENE as the DMX side
 # left it; gphoto2[:MODEL@PORT]; exec:CMD), merges it and divides the brightness out. rig-sim is CAMERA=rig with
-# RIG_CAMERA=sim. DRY_RUN=1: the first set planned and aimed, each aim printed, no shutter.
+# RIG_CAMERA=sim. The calibration photographs (calibrate.mk) go through the same DMX, with FISHEYE_CAMERA (sim,
+# the virtual rig's fish-eye, or exec:CMD). DRY_RUN=1: the first set planned and aimed, each aim printed, no shutter.
 CAMERA ?= sim
 RIG_CAMERA ?= sim
+FISHEYE_CAMERA ?= sim
 KEEP_ALIVE_S ?= 1
 DRY_RUN ?=
 EXPOSURES_MS ?= 20,80,200,1000
@@ -112,10 +114,10 @@ ifneq ($(filter rig rig-sim,$(CAMERA)),)
 # the rig: its heads copied in (with their fixture files), its geometry calibrated (section 5.2), and the response
 # from brackets taken through it
 $(SESSION)/rig/rig.json: $(RIG)
-	@mkdir -p $(@D)
-	cp -r $(dir $(RIG))fixtures $(@D)/ && jq '.heads[].fixture |= sub("^.*/fixtures/"; "fixtures/")' $< > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-$(SESSION)/calibration.json:
-	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) STEP_DEG=$(CAL_STEP_DEG)
+	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) RIG=$(RIG) $@
+$(SESSION)/calibration.json: $(SESSION)/rig/rig.json
+	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) RIG=$(RIG) STEP_DEG=$(CAL_STEP_DEG) \
+	  DMX=$(DMX) KEEP_ALIVE_S=$(KEEP_ALIVE_S) FISHEYE_CAMERA='$(FISHEYE_CAMERA)'
 $(SESSION)/response.json: $(SESSION)/calibration/set.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
 	$(step) bash -c '$(call rig_capture,calibration/set.json,calibration/images) --no-merge && \
 	  $(BIN)/hdr-merge --calibrate calibration/images-shots/*/bracket.json -o response.json'

@@ -29,22 +29,6 @@ namespace rf {
 
 namespace {
 
-// The rig's lock for the whole step (flock: released by the kernel when the process ends, however it ends).
-class RigLock {
- public:
-  RigLock(const std::string& path, const std::string& tool) {
-    fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw Error(path, "", std::string("cannot open the rig lock: ") + std::strerror(errno));
-    if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
-    std::fprintf(stderr, "%s: %s: another capture holds the rig; waiting for it\n", tool.c_str(), path.c_str());
-    if (flock(fd_, LOCK_EX) != 0) throw Error(path, "", std::string("cannot lock the rig: ") + std::strerror(errno));
-  }
-  ~RigLock() { close(fd_); }
-
- private:
-  int fd_ = -1;
-};
-
 void wait_s(double s) {
   if (s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s));
 }
@@ -53,7 +37,8 @@ void wait_s(double s) {
 bool bracket_complete(const std::string& path) {
   if (!file_exists(path)) return false;
   try {
-    for (const auto& f : read_bracket(path).frames)
+    const Bracket b = read_bracket(path);
+    for (const auto& f : b.frames)
       if (!file_exists(f.file)) return false;
     return true;
   } catch (const std::exception&) {
@@ -68,6 +53,16 @@ std::string ids_list(const std::vector<int>& ids) {
 }
 
 }  // namespace
+
+RigLock::RigLock(const std::string& path, const std::string& tool) {
+  fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw Error(path, "", std::string("cannot open the rig lock: ") + std::strerror(errno));
+  if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  std::fprintf(stderr, "%s: %s: another capture holds the rig; waiting for it\n", tool.c_str(), path.c_str());
+  if (flock(fd_, LOCK_EX) != 0) throw Error(path, "", std::string("cannot lock the rig: ") + std::strerror(errno));
+}
+
+RigLock::~RigLock() { close(fd_); }
 
 void capture(const CaptureRequest& req, const std::string& tool, const std::vector<std::string>& args) {
   const bool sim = req.camera == "sim" || req.camera.rfind("sim:", 0) == 0;
@@ -100,7 +95,8 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       doc["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration});
       write_manifest(req.plan, doc, "plan");
     }
-    for (const auto& s : read_manifest(req.plan, "plan")["shots"]) order.push_back(s["id"]), plan_head[s["id"]] = s["head"];
+    const json plan = read_manifest(req.plan, "plan");  // kept: a range-for over a temporary's member would dangle
+    for (const auto& s : plan["shots"]) order.push_back(s["id"]), plan_head[s["id"]] = s["head"];
   }
   std::set<int> seen(order.begin(), order.end());
   for (int id : set.ids)
@@ -122,7 +118,8 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
     if (!index.count(id)) throw Error(req.plan, "shots", "names id " + std::to_string(id) + ", which " + req.set_path + " has not");
     const size_t i = index[id];
     const std::string image = req.images + "/" + std::to_string(id) + ".exr";
-    if (req.merge && keep_existing_image(tool, image, gphoto ? 0 : req.width, gphoto ? 0 : req.height)) continue;
+    // a real or exec camera gives its own size; the manifest checks that it kept it
+    if (req.merge && keep_existing_image(tool, image, sim ? req.width : 0, sim ? req.height : 0)) continue;
     const std::string dir = req.shots + "/" + std::to_string(id);
     const std::string aim_path = dir + "/aim.json", bracket_path = dir + "/bracket.json";
     std::string kernel = set.kernels[i].empty() ? "narrow" : set.kernels[i];
@@ -130,9 +127,12 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       std::filesystem::create_directories(dir, ec);
       if (ec) throw Error(dir, "", "cannot create the folder: " + ec.message());
       const std::string head = plan_head.count(id) ? plan_head[id] : "";
-      const AimResult a = with_file(req.set_path, [&] {
-        return aim_rig(rig, req.rig, cal, req.calibration, state, set.dirs[i], kernel, head);
-      });
+      AimResult a;
+      try {
+        a = aim_rig(rig, req.rig, cal, req.calibration, state, set.dirs[i], kernel, head);
+      } catch (const Error& e) {  // name the direction: the set is what the user looks at
+        throw Error(req.set_path, "directions", "id " + std::to_string(id) + ": " + e.reason() + " (" + e.file() + ")");
+      }
       link.send(state.universe);  // the state is written only once the frame is out
       state.sequence = link.sequence();
       write_rig_state(req.state, rig, state);

@@ -26,10 +26,23 @@ struct CaptureRequest {
   double keep_alive_s = 1;        // network DMX: resend the frame this often (0: never)
   std::vector<double> exposures_s{0.02, 0.08, 0.2, 1.0};
   double min_exposure_s = 0.00025;
-  int width = 64, height = 64;    // sim: the frames' size (a real camera gives its own)
+  int width = 64, height = 64;    // sim: the frames' size (exec and gphoto2 cameras give their own)
   CameraModel camera_model;
   bool merge = true;
   bool dry_run = false;           // plan, aim and wait, print each aim: no shutter, no file but the rig state
+};
+
+// The rig's lock, held while the object lives (flock: released by the kernel when the process ends, however it
+// ends). Waiting for it is said once on stderr.
+class RigLock {
+ public:
+  RigLock(const std::string& path, const std::string& tool);
+  ~RigLock();
+  RigLock(const RigLock&) = delete;
+  RigLock& operator=(const RigLock&) = delete;
+
+ private:
+  int fd_ = -1;
 };
 
 // Runs the step; `tool` and `args` name the producer in the manifests it writes. Notes (clipped images, frames

@@ -22,20 +22,9 @@ AimResult aim_rig(const Rig& rig, const std::string& rig_path, const RigCalibrat
   size_t h = 0;
   while (h < rig.heads.size() && rig.heads[h].name != cal.heads[a.head]) ++h;
   if (h == rig.heads.size()) throw Error(rig_path, "heads", "has no head \"" + cal.heads[a.head] + "\" (the calibration's)");
-  const HeadState before = state.heads[h];
-  HeadState now;
-  now.on = true, now.pan_deg = a.pan_deg, now.tilt_deg = a.tilt_deg;
-  kernel_dmx(kernel, &now.iris_percent, &now.frost);
-  // the other heads keep their position (no needless travel) and go dark
-  for (size_t k = 0; k < rig.heads.size(); ++k) {
-    HeadState s = k == h ? now : state.heads[k];
-    if (k != h) s.on = false;
-    write_head(rig.heads[k].fixture, rig.heads[k].address, s, state.universe);
-    state.heads[k] = read_head(rig.heads[k].fixture, rig.heads[k].address, state.universe);
-  }
   AimResult r;
   r.head = static_cast<int>(h);
-  r.settle_s = travel_s(rig.heads[h], before, state.heads[h]);  // as sent (16-bit steps)
+  r.settle_s = aim_head_at(rig, state, r.head, a.pan_deg, a.tilt_deg, kernel);
   // the brightness factor relative to the table's median: the image divided by it is the light of a typical spot
   std::vector<double> bs;
   for (const auto& smp : cal.samples)
@@ -49,9 +38,24 @@ AimResult aim_rig(const Rig& rig, const std::string& rig_path, const RigCalibrat
     channels.push_back({{"channel", rh.address + c}, {"value", state.universe[rh.address - 1 + c]}});
   r.record = {{"schema", "rf/aim/1"}, {"theta_rad", theta_of(d)}, {"phi_rad", phi_of(d)}, {"kernel", kernel},
               {"head", rh.name}, {"pan_deg", state.heads[h].pan_deg}, {"tilt_deg", state.heads[h].tilt_deg},
-              {"iris_percent", now.iris_percent}, {"frost", now.frost}, {"brightness", r.brightness},
+              {"iris_percent", state.heads[h].iris_percent}, {"frost", state.heads[h].frost}, {"brightness", r.brightness},
               {"settle_s", r.settle_s}, {"channels", channels}};
   return r;
+}
+
+double aim_head_at(const Rig& rig, RigState& state, int head, double pan_deg, double tilt_deg, const std::string& kernel) {
+  const HeadState before = state.heads[head];
+  HeadState now;
+  now.on = true, now.pan_deg = pan_deg, now.tilt_deg = tilt_deg;
+  kernel_dmx(kernel, &now.iris_percent, &now.frost);
+  // the other heads keep their position (no needless travel) and go dark
+  for (size_t k = 0; k < rig.heads.size(); ++k) {
+    HeadState s = static_cast<int>(k) == head ? now : state.heads[k];
+    if (static_cast<int>(k) != head) s.on = false;
+    write_head(rig.heads[k].fixture, rig.heads[k].address, s, state.universe);
+    state.heads[k] = read_head(rig.heads[k].fixture, rig.heads[k].address, state.universe);
+  }
+  return travel_s(rig.heads[head], before, state.heads[head]);  // as sent (16-bit steps)
 }
 
 double worst_travel_s(const Rig& rig) {

@@ -76,7 +76,35 @@ Shot shoot_exec(const std::string& cmd, const ShotRequest& req) {
   return s;
 }
 
+struct LitHead {
+  int stage_head;
+  HeadState state;
+};
+// The one head that is on in the state, as the hidden stage's head of the same name.
+LitHead lit_head(const Stage& stage, const std::string& rig_path, const std::string& state_path) {
+  const Rig rig = read_rig(rig_path);
+  const RigState st = read_rig_state(state_path, rig);
+  int lit = -1;
+  for (size_t k = 0; k < rig.heads.size(); ++k)
+    if (st.heads[k].on) {
+      if (lit >= 0) throw Error(state_path, "", "more than one head is on: the virtual rig lights one at a time");
+      lit = static_cast<int>(k);
+    }
+  if (lit < 0) throw Error(state_path, "", "no head is on: run dmx-aim first");
+  int sh = 0;
+  while (sh < static_cast<int>(stage.heads.size()) && stage.heads[sh].name != rig.heads[lit].name) ++sh;
+  if (sh == static_cast<int>(stage.heads.size()))
+    throw Error(rig_path, "heads", "the virtual rig has no head \"" + rig.heads[lit].name + "\"");
+  return {sh, st.heads[lit]};
+}
+
 }  // namespace
+
+Image fisheye_as_left(const std::string& rig_path, const std::string& state_path, int size) {
+  const Stage stage = hidden_stage();
+  const LitHead lit = lit_head(stage, rig_path, state_path);
+  return fisheye_photo(stage, lit.stage_head, lit.state.pan_deg, lit.state.tilt_deg, size);
+}
 
 Shot shoot(const std::string& camera, const ShotRequest& req) {
   if (camera == "sim" || camera.rfind("sim:", 0) == 0) {
@@ -85,20 +113,10 @@ Shot shoot(const std::string& camera, const ShotRequest& req) {
     opt.width = req.width, opt.height = req.height;
     if (req.rig.empty()) return expose_all(render(make_scene(scene), Camera(), load_kernel(req.kernel), req.dir, opt), req);
     // the virtual rig as DMX left it: the head that is on, through the hidden geometry
-    const Rig rig = read_rig(req.rig);
-    const RigState st = read_rig_state(req.rig_state, rig);
     const Stage stage = hidden_stage();
-    int lit = -1;
-    for (size_t k = 0; k < rig.heads.size(); ++k)
-      if (st.heads[k].on) {
-        if (lit >= 0) throw Error(req.rig_state, "", "more than one head is on: the virtual rig lights one at a time");
-        lit = static_cast<int>(k);
-      }
-    if (lit < 0) throw Error(req.rig_state, "", "no head is on: run dmx-aim first");
-    int sh = 0;
-    while (sh < static_cast<int>(stage.heads.size()) && stage.heads[sh].name != rig.heads[lit].name) ++sh;
-    if (sh == static_cast<int>(stage.heads.size())) throw Error(req.rig, "heads", "the virtual rig has no head "" + rig.heads[lit].name + """);
-    const HeadState& hs = st.heads[lit];
+    const LitHead lit = lit_head(stage, req.rig, req.rig_state);
+    const int sh = lit.stage_head;
+    const HeadState& hs = lit.state;
     const Spot sp = spot(stage, sh, hs.pan_deg, hs.tilt_deg);
     Shot s;
     if (!sp.on_cloth) {

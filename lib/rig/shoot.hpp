@@ -48,6 +48,10 @@ bool flicker_safe(double t_s);
 
 Shot shoot(const std::string& camera, const ShotRequest& req);
 
+// The virtual rig's fish-eye calibration camera (section 5.2) photographing the tent as the DMX side left it: the
+// head that is on, at the pan and tilt its channels say, through the hidden geometry.
+Image fisheye_as_left(const std::string& rig_path, const std::string& state_path, int size);
+
 // The bracket `take` gives for req, then, while its shortest frame still saturates somewhere (a code 255: a
 // highlight with no measurement, which a merge could only clip), one frame more a quarter as long, down to
 // min_exposure_s or until the camera offers nothing shorter. `added`: the labels of the frames added.

@@ -1,4 +1,5 @@
-// rig-render: the virtual rig's camera image for one light direction, or for every direction of a set.
+// rig-render: the virtual rig's camera image for one light direction, or for every direction of a set; --fisheye: its
+// fish-eye calibration camera's photograph of the tent as the DMX side left the heads.
 
 #include <map>
 
@@ -10,13 +11,14 @@
 #include "core/progress.hpp"
 #include "core/tool.hpp"
 #include "rig/scene.hpp"
+#include "rig/shoot.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
   rf::Tool tool("rig-render", "Render the virtual light stage: a scene lit by an extended light (unit source power).");
-  std::string scene_name = "bottle", kernel_name = "narrow", set_path, out = "", out_dir, record;
+  std::string scene_name = "bottle", kernel_name = "narrow", set_path, out = "", out_dir, record, rig_path, state_path;
   double theta_deg = -1, phi_deg = 0;
-  int id = -1;
+  int id = -1, fisheye = 0;
   rf::RenderOptions opt;
   bool half = false, quiet = false;
   tool.app.add_option("--scene", scene_name, "bottle, board, figure, mirror-sphere, diffuse-sphere, empty")
@@ -35,9 +37,18 @@ int main(int argc, char** argv) {
   tool.app.add_option("--kernel-rings", opt.kernel_rings, "quadrature rings over the light's extent")
       ->capture_default_str()->check(CLI::Range(1, 64));
   tool.app.add_option("--record", record, "with --set: write this capture manifest (rf/capture/1) once all are done");
+  tool.app.add_option("--fisheye", fisheye, "or the virtual rig's fish-eye calibration camera, this many pixels square, "
+                      "photographing the spot of the head the DMX side left on (--rig, --rig-state; -o)")->check(CLI::Range(16, 8192));
+  tool.app.add_option("--rig", rig_path, "with --fisheye: the heads (rf/rig/1) ...");
+  tool.app.add_option("--rig-state", state_path, "... in this state (rf/rig-state/1)");
   tool.app.add_flag("--half", half, "write half floats (default: float)");
   tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
+    if (fisheye > 0) {
+      if (rig_path.empty() || state_path.empty() || out.empty()) throw rf::UsageError("--fisheye", "needs --rig, --rig-state and -o");
+      rf::write_exr(out, rf::fisheye_as_left(rig_path, state_path, fisheye), rf::PixelFormat::half);
+      return;
+    }
     const rf::Scene scene = rf::make_scene(scene_name);
     const bool per_direction = kernel_name == "set";
     std::map<std::string, rf::Kernel> kernels;  // by name or file, loaded once
