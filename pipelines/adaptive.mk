@@ -48,13 +48,16 @@ FIELD_TRI = $(FINAL_TRI)
 FIELD_CAPTURE = $(FINAL_CAPTURE)
 include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
 
-all: $(RENDER) $(EVAL)
+# every iteration's side outputs are part of the session
+SIDE_OUTPUTS := $(foreach j,$(wordlist 1,$(ITERATIONS),$(CUR)),$(SESSION)/iter/$(j)/errors.json $(SESSION)/iter/$(j)/inner.json)
+all: $(RENDER) $(EVAL) $(SIDE_OUTPUTS)
 
 $(SESSION)/iter/000/set.json: | $(SESSION_JSON)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/fixed-pattern -n $(N0) --seed $(SEED) --kernel $(KERNEL) -o $(call in_session,$@)
 
-# Per iteration j: capture and triangulate S_j; refine-next writes errors and inner products of j, then S_j+1.
+# Per iteration j: capture and triangulate S_j; refine-next writes errors and inner products of j, then S_j+1, as one
+# grouped target: a side output deleted is written again by its step (and what follows is redone, byte-identical).
 define iteration
 $(SESSION)/iter/$(2)/capture.json: $(SESSION)/iter/$(2)/set.json $(CAPTURE_NEEDS)
 	@mkdir -p $(SESSION)/images
@@ -63,14 +66,12 @@ $(SESSION)/iter/$(2)/capture.json: $(SESSION)/iter/$(2)/set.json $(CAPTURE_NEEDS
 $(SESSION)/iter/$(2)/tri.json: $(SESSION)/iter/$(2)/set.json
 	$$(step) $(BIN)/triangulate iter/$(2)/set.json -o iter/$(2)/tri.json
 
-$(SESSION)/iter/$(4)/set.json: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json
-	@mkdir -p $$(@D)
-	$(RF_ROOT)/pipelines/step $(SESSION) $$(call in_session,$$@) $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
+$(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json
+	@mkdir -p $(SESSION)/iter/$(4)
+	$(RF_ROOT)/pipelines/step $(SESSION) iter/$(4)/set.json $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
 	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) --scheme $(SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(3)/inner.json \
 	  --errors iter/$(2)/errors.json --inner iter/$(2)/inner.json -o iter/$(4)/set.json
-
-$(SESSION)/iter/$(2)/errors.json: $(SESSION)/iter/$(4)/set.json
 endef
 # iteration(number j, its name, the name of j - 1, of j + 1)
 $(foreach k,$(wordlist 2,$(words $(ITERS)),$(ITERS)),\

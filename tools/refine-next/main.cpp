@@ -75,8 +75,12 @@ int main(int argc, char** argv) {
                             {"triangles", rf::json::array()}, {"inserted", rf::json::array()},
                             {"skipped", rf::json::array()}, {"total_error", 0}, {"total_norm2", 0},
                             {"stop", set_doc["stopped"]}};
-      rf::write_all({{errors_path, rf::manifest_text(errors_path, errors, "errors")},
-                     {out, rf::manifest_text(out, next, "set")}});
+      std::vector<std::pair<std::string, std::string>> files{{errors_path, rf::manifest_text(errors_path, errors, "errors")}};
+      // the same set, so the same inner products: passed on, so that every iteration has its side outputs
+      if (!inner_out.empty() && !cache_path.empty() && rf::file_exists(cache_path))
+        files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::read_manifest(cache_path, "inner"), "inner"));
+      files.emplace_back(out, rf::manifest_text(out, next, "set"));
+      rf::write_all(files);
       return;
     }
     const rf::Triangulation tri = rf::read_tri(tri_path);
