@@ -3,7 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <unistd.h>
+
 #include <cstring>
+#include <vector>
 
 namespace rf {
 namespace {
@@ -57,6 +64,48 @@ TEST(Dmx, Targets) {
   EXPECT_EQ(parse_dmx_target("artnet:host").universe, 0);
   EXPECT_EQ(parse_dmx_target("sacn:host").universe, 1);
   EXPECT_THROW(parse_dmx_target("dmx512"), std::exception);
+  EXPECT_EQ(parse_dmx_target("ola").kind, DmxTarget::ola);
+  EXPECT_EQ(parse_dmx_target("ola").universe, 1);
+  EXPECT_EQ(parse_dmx_target("ola:12").universe, 12);
+  EXPECT_THROW(parse_dmx_target("ola:x"), std::exception);
+  EXPECT_THROW(parse_dmx_target("sacn:host:7x"), std::exception);
+  EXPECT_TRUE(parse_dmx_target("sacn:h").needs_refresh());
+  EXPECT_TRUE(parse_dmx_target("artnet:h").needs_refresh());
+  EXPECT_FALSE(parse_dmx_target("ola").needs_refresh());
+  EXPECT_FALSE(parse_dmx_target("enttec").needs_refresh());
+}
+
+// A network link resends the last frame while it lives, each with the next sequence number (an E1.31 receiver
+// drops a repeated one), and a send is one more.
+TEST(Dmx, NetworkLinkKeepsTheFrameAlive) {
+  // Art-Net to 127.0.0.1: the protocol fixes the port (6454), so the test listens there
+  const int rx = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in b{};
+  b.sin_family = AF_INET, b.sin_addr.s_addr = htonl(INADDR_LOOPBACK), b.sin_port = htons(6454);
+  if (bind(rx, reinterpret_cast<sockaddr*>(&b), sizeof b) != 0) {
+    close(rx);
+    GTEST_SKIP() << "UDP port 6454 is taken on this machine";
+  }
+  timeval tv{2, 0};
+  setsockopt(rx, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  Universe u{};
+  u[3] = 77;
+  std::vector<int> seq;
+  {
+    DmxLink link(parse_dmx_target("artnet:127.0.0.1:0"), 250, 0.05);
+    link.send(u);
+    for (int k = 0; k < 5; ++k) {
+      uint8_t p[600];
+      const ssize_t n = recv(rx, p, sizeof p, 0);
+      ASSERT_EQ(n, 530);
+      EXPECT_EQ(p[18 + 3], 77);
+      seq.push_back(p[12]);
+    }
+    link.check();
+  }
+  close(rx);
+  // 251 for the send, then 252, 253, 254, 255 for the resends (uint8_t, counting on from the state's 250)
+  EXPECT_EQ(seq, (std::vector<int>{251, 252, 253, 254, 255}));
 }
 
 TEST(Dmx, EnttecWidgetReplyBehindTheFtdiStatusBytes) {
