@@ -36,6 +36,7 @@ CAL_N ?= 12
 DMX ?= sim
 RIG ?= $(RF_ROOT)/tests/data/rig.json
 CAL_STEP_DEG ?= 10
+CAL_SIZE ?= 192
 WIDTH ?= 64
 HEIGHT ?= 64
 BOX ?= 1
@@ -56,8 +57,10 @@ RENDER_FLAGS = --scene $(SCENE) --kernel $(KERNEL) --width $(WIDTH) --height $(H
 ifeq ($(CAMERA),sim)
 capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) --record $(3)
 else ifeq ($(CAMERA),hdr-sim)
-capture = flock rig.lock $(RF_ROOT)/pipelines/capture-hdr $(BIN) $(SCENE) $(KERNEL) $(WIDTH) $(HEIGHT) $(EXPOSURES_MS) $(MIN_EXPOSURE_MS) \
-  response.json $(1) $(2) $(3)
+# the virtual rig's camera alone (no heads: it lights each direction itself), brackets merged with response.json
+hdr_capture = $(BIN)/capture $(1) --no-rig --images $(2) --shots $(if $(filter images,$(2)),shots,$(2)-shots) \
+  --camera sim:$(SCENE) --exposures-ms $(EXPOSURES_MS) --min-exposure-ms $(MIN_EXPOSURE_MS) --width $(WIDTH) --height $(HEIGHT)
+capture = $(call hdr_capture,$(1),$(2)) -o $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json
 else ifneq ($(filter rig rig-sim,$(CAMERA)),)
 RIG_CAMERA_ARG := $(if $(filter sim,$(RIG_CAMERA)),sim:$(SCENE),$(RIG_CAMERA))
@@ -116,7 +119,7 @@ ifneq ($(filter rig rig-sim,$(CAMERA)),)
 $(SESSION)/rig/rig.json: $(RIG)
 	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) RIG=$(RIG) $@
 $(SESSION)/calibration.json: $(SESSION)/rig/rig.json
-	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) RIG=$(RIG) STEP_DEG=$(CAL_STEP_DEG) \
+	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) RIG=$(RIG) STEP_DEG=$(CAL_STEP_DEG) SIZE=$(CAL_SIZE) \
 	  DMX=$(DMX) KEEP_ALIVE_S=$(KEEP_ALIVE_S) FISHEYE_CAMERA='$(FISHEYE_CAMERA)'
 $(SESSION)/response.json: $(SESSION)/calibration/set.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
 	$(step) bash -c '$(call rig_capture,calibration/set.json,calibration/images) --no-merge && \
@@ -130,11 +133,8 @@ endif
 .PHONY: dry-run
 else
 $(SESSION)/response.json: $(SESSION)/calibration/set.json
-	$(step) bash -c 'for id in $$(jq -r ".directions[].id" calibration/set.json); do \
-	  $(BIN)/hdr-shoot --camera sim:$(SCENE) --set calibration/set.json --id $$id --width $(WIDTH) --height $(HEIGHT) \
-	    --exposures-ms $(EXPOSURES_MS) --min-exposure-ms $(MIN_EXPOSURE_MS) --out-dir calibration/shots/$$id 2>/dev/null; \
-	  done && \
-	  $(BIN)/hdr-merge --calibrate calibration/shots/*/bracket.json -o response.json'
+	$(step) bash -c '$(call hdr_capture,calibration/set.json,calibration/images) --no-merge && \
+	  $(BIN)/hdr-merge --calibrate calibration/images-shots/*/bracket.json -o response.json'
 endif
 
 # session.json records the settings a session was started with; a later run with other settings (which Make

@@ -87,8 +87,8 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   want=$(for f in h/shots/*/bracket.json; do jq -r 'select(.frames | length > 4) | .id' "$f"; done | sort -n | tr '\n' ' ')
   echo "extended: $want; stderr: $stderr"
   [ -n "$want" ]
-  line=$(grep '^capture-hdr: .* of 24 images' <<<"$stderr")
-  [[ "$line" == "capture-hdr: $(wc -w <<<"$want") of 24 images have pixels saturated in every frame (ids "* ]]
+  line=$(grep '^capture: .* of 24 images' <<<"$stderr")
+  [[ "$line" == "capture: $(wc -w <<<"$want") of 24 images have pixels saturated in every frame (ids "* ]]
   got=$(sed 's/.*(ids \([0-9 ]*\).*/\1/' <<<"$line" | tr ' ' '\n' | sort -n | tr '\n' ' ')
   [ "$got" = "$want" ]
 }

@@ -15,7 +15,8 @@ setup_file() {
   cat > adaptive <<SH
 #!/usr/bin/env bash
 exec make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SCENE=board CAMERA=rig RIG="$BATS_FILE_TMPDIR/fast-rig.json" \\
-  N0=12 M=6 ITERATIONS=2 CAL_N=6 CAL_STEP_DEG=20 REF_N=10 WIDTH=24 HEIGHT=24 EXPOSURES_MS=20,200 "\$@"
+  N0=12 M=6 ITERATIONS=2 CAL_N=6 CAL_STEP_DEG=30 CAL_SIZE=96 REF_N=10 WIDTH=24 HEIGHT=24 EXPOSURES_MS=20,200 \\
+  MIN_EXPOSURE_MS=20 "\$@"
 SH
   chmod +x adaptive
   # the virtual rig's own session, to compare with
@@ -93,10 +94,12 @@ same_images() {  # A B
 @test "rig over olad: killed mid-capture, a re-run resumes; no bracket is taken twice, and the images are the virtual rig's" {
   netns_ok
   cd "$BATS_FILE_TMPDIR"
+  # the rig calibrated as before (the calibration through olad is the test above): this one is about the captures
+  mkdir -p k && cp -r ola/rig ola/calibration ola/calibration.json k/
   ola=(unshare -n "$ROOT/tests/tools/olad-netns" ola env DMXCAM_SOURCE=olad DMXCAM_LOG="$PWD/kill-shots.log"
-       ./adaptive SESSION=k DMX=ola:1 RIG_CAMERA="exec:$ROOT/tests/tools/dmx-camera")
+       ./adaptive SESSION=k DMX=ola:1 RIG_CAMERA="exec:$ROOT/tests/tools/dmx-camera" FISHEYE_CAMERA="exec:$ROOT/tests/tools/dmx-camera")
   # killed (SIGKILL to its whole process group, olad too, as a power cut) twice, at different points, then run to the end
-  for t in 6 14; do
+  for t in 5 11; do
     run timeout -s KILL "$t" "${ola[@]}"
   done
   [ -s kill-shots.log ]
@@ -104,9 +107,11 @@ same_images() {  # A B
   [ "$status" -eq 0 ] || { echo "$stderr"; false; }
   same_images k sim
   # each direction's first frame was taken once, except at most the one bracket each kill cut short
-  twice=$(awk '$2 == 0 {n[$1]++} END {for (i in n) if (n[i] > 1) print i}' kill-shots.log | wc -l)
-  echo "brackets begun twice: $twice"
+  # (the log: a line per frame, the bracket's folder and the frame's number)
+  twice=$(awk '$2 == 0 {n[$1]++} END {for (b in n) if (n[b] > 1) print b}' kill-shots.log | wc -l)
+  echo "brackets begun twice: $twice of $(awk '$2 == 0' kill-shots.log | sort -u | wc -l)"
   [ "$twice" -le 2 ]
+  [ "$(awk '$2 == 0' kill-shots.log | sort -u | wc -l)" -eq $(( $(ls k/images | wc -l) + $(ls k/ref/images | wc -l) )) ]
 }
 
 @test "rig: what stops a session is one line, nothing is half-written, and a re-run after the fix resumes" {
@@ -171,7 +176,7 @@ SH
 @test "rig: DRY_RUN=1 plans and aims the first set and prints each aim; nothing is photographed" {
   cd "$BATS_FILE_TMPDIR"
   run --separate-stderr make -s --no-print-directory -f "$ROOT/pipelines/fixed.mk" SESSION=dry CAMERA=rig \
-    RIG="$BATS_FILE_TMPDIR/fast-rig.json" N=8 CAL_STEP_DEG=20 SCENE=board DRY_RUN=1
+    RIG="$BATS_FILE_TMPDIR/fast-rig.json" N=8 CAL_STEP_DEG=30 CAL_SIZE=96 SCENE=board DRY_RUN=1
   [ "$status" -eq 0 ] || { echo "$stderr"; false; }
   [ "$(grep -c '^capture: id [0-9]*: theta .* (dry run: no shutter)$' <<<"$output")" -eq 8 ]
   [ -e dry/calibration.json ] && [ -e dry/rig-state.json ]

@@ -69,12 +69,15 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   const bool gphoto = req.camera.rfind("gphoto2", 0) == 0;
   if (!sim && !gphoto && req.camera.rfind("exec:", 0) != 0)
     throw UsageError("--camera", "is \"" + req.camera + "\"; expected sim[:SCENE], exec:CMD or gphoto2[:MODEL@PORT]");
-  const DmxTarget target = parse_dmx_target(req.dmx);
+  const bool rigless = req.rig.empty();
+  if (rigless && req.dry_run) throw UsageError("--dry-run", "needs a rig (--rig): without one there is nothing to aim");
+  const DmxTarget target = parse_dmx_target(rigless ? "sim" : req.dmx);
   const RigLock lock(req.lock, tool);
   const DirectionSet set = read_set(req.set_path);
-  const Rig rig = read_rig(req.rig);
-  const RigCalibration cal = read_calibration(req.calibration);
-  RigState state = read_rig_state(req.state, rig);
+  Rig rig;
+  RigCalibration cal;
+  if (!rigless) rig = read_rig(req.rig), cal = read_calibration(req.calibration);
+  RigState state = read_rig_state(rigless ? "" : req.state, rig);
   const Response response = req.merge && !req.dry_run ? read_response(req.response) : linear_response();
   for (double t : req.exposures_s)
     if (!flicker_safe(t))
@@ -84,7 +87,7 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   // the order: the plan kept beside the record (made now for the directions still without an image), then any other
   std::vector<int> order;
   std::map<int, std::string> plan_head;
-  if (!req.plan.empty()) {
+  if (!rigless && !req.plan.empty()) {
     if (!file_exists(req.plan)) {
       PlanScope scope;
       scope.missing = req.images;
@@ -126,38 +129,40 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
     if (req.dry_run || !bracket_complete(bracket_path)) {
       std::filesystem::create_directories(dir, ec);
       if (ec) throw Error(dir, "", "cannot create the folder: " + ec.message());
-      const std::string head = plan_head.count(id) ? plan_head[id] : "";
-      AimResult a;
-      try {
-        a = aim_rig(rig, req.rig, cal, req.calibration, state, set.dirs[i], kernel, head);
-      } catch (const Error& e) {  // name the direction: the set is what the user looks at
-        throw Error(req.set_path, "directions", "id " + std::to_string(id) + ": " + e.reason() + " (" + e.file() + ")");
+      if (!rigless) {
+        const std::string head = plan_head.count(id) ? plan_head[id] : "";
+        AimResult a;
+        try {
+          a = aim_rig(rig, req.rig, cal, req.calibration, state, set.dirs[i], kernel, head);
+        } catch (const Error& e) {  // name the direction: the set is what the user looks at
+          throw Error(req.set_path, "directions", "id " + std::to_string(id) + ": " + e.reason() + " (" + e.file() + ")");
+        }
+        link.send(state.universe);  // the state is written only once the frame is out
+        state.sequence = link.sequence();
+        write_rig_state(req.state, rig, state);
+        // a network receiver that heard nothing between two processes may have let the heads go to their fail-safe
+        double settle = a.settle_s;
+        if (first_aim && link.may_have_lapsed()) settle = std::max(settle, worst_travel_s(rig));
+        first_aim = false;
+        if (target.kind != DmxTarget::sim) wait_s(settle);
+        if (req.dry_run) {
+          std::printf("%s: id %d: theta %.2f phi %.2f deg: %s pan %.2f tilt %.2f deg, iris %.0f%%%s, waited %.2f s (dry run: "
+                      "no shutter)\n", tool.c_str(), id, theta_of(set.dirs[i]) * 180 / M_PI, phi_of(set.dirs[i]) * 180 / M_PI,
+                      rig.heads[a.head].name.c_str(), state.heads[a.head].pan_deg, state.heads[a.head].tilt_deg,
+                      a.record["iris_percent"].get<double>(), a.record["frost"].get<bool>() ? ", frost" : "", settle);
+          std::fflush(stdout);
+          continue;
+        }
+        json aim = a.record;
+        aim["dmx"] = req.dmx, aim["sequence"] = state.sequence, aim["id"] = id;
+        aim["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration});
+        write_manifest(aim_path, aim, "aim");
       }
-      link.send(state.universe);  // the state is written only once the frame is out
-      state.sequence = link.sequence();
-      write_rig_state(req.state, rig, state);
-      // a network receiver that heard nothing between two processes may have let the heads go to their fail-safe
-      double settle = a.settle_s;
-      if (first_aim && link.may_have_lapsed()) settle = std::max(settle, worst_travel_s(rig));
-      first_aim = false;
-      if (target.kind != DmxTarget::sim) wait_s(settle);
-      if (req.dry_run) {
-        std::printf("%s: id %d: theta %.2f phi %.2f deg: %s pan %.2f tilt %.2f deg, iris %.0f%%%s, waited %.2f s (dry run: "
-                    "no shutter)\n", tool.c_str(), id, theta_of(set.dirs[i]) * 180 / M_PI, phi_of(set.dirs[i]) * 180 / M_PI,
-                    rig.heads[a.head].name.c_str(), state.heads[a.head].pan_deg, state.heads[a.head].tilt_deg,
-                    a.record["iris_percent"].get<double>(), a.record["frost"].get<bool>() ? ", frost" : "", settle);
-        std::fflush(stdout);
-        continue;
-      }
-      json aim = a.record;
-      aim["dmx"] = req.dmx, aim["sequence"] = state.sequence, aim["id"] = id;
-      aim["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration});
-      write_manifest(aim_path, aim, "aim");
       ShotRequest sr;
       sr.dir = set.dirs[i], sr.kernel = kernel, sr.id = id, sr.out_dir = dir;
       sr.width = req.width, sr.height = req.height, sr.camera = req.camera_model;
       sr.exposures_s = req.exposures_s;
-      if (sim) sr.rig = req.rig, sr.rig_state = req.state;
+      if (sim && !rigless) sr.rig = req.rig, sr.rig_state = req.state;
       std::vector<std::string> added;
       const Shot shot = shoot_until_unclipped([&](const ShotRequest& r) {
         link.check();  // a frame that lapsed during the settle or an earlier exposure: the light is not known
@@ -169,12 +174,12 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       for (const auto& f : shot.frames) frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
       json doc{{"schema", "rf/bracket/1"}, {"camera", req.camera}, {"id", id}, {"kernel", kernel},
                {"theta_rad", theta_of(shot.lit_dir)}, {"phi_rad", phi_of(shot.lit_dir)}, {"frames", frames}};
-      doc["producer"] = producer(tool, args, {req.set_path, aim_path});
+      doc["producer"] = producer(tool, args, rigless ? std::vector<std::string>{req.set_path} : std::vector<std::string>{req.set_path, aim_path});
       write_manifest(bracket_path, doc, "bracket");
       ++taken;
     }
     if (!req.merge) continue;
-    const double brightness = read_manifest(aim_path, "aim")["brightness"];
+    const double brightness = rigless ? 1.0 : read_manifest(aim_path, "aim")["brightness"].get<double>();
     MergeStats st;
     const Image img = with_file(bracket_path, [&] {
       return merge_bracket(bracket_path, read_bracket(bracket_path), response, brightness, &st);
@@ -207,10 +212,11 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
     if (!set.kernels[i].empty()) e["kernel"] = set.kernels[i];
     images.push_back(e);
   }
-  json doc{{"schema", "rf/capture/1"}, {"camera", "rig:" + req.camera + " (dmx " + req.dmx + ")"},
+  json doc{{"schema", "rf/capture/1"}, {"camera", rigless ? "hdr-" + req.camera : "rig:" + req.camera + " (dmx " + req.dmx + ")"},
            {"kernel", set.kernels.empty() || set.kernels[0].empty() ? "narrow" : set.kernels[0]}, {"width", w}, {"height", h},
            {"set", req.set_path}, {"images", images}};
-  doc["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration, req.response});
+  doc["producer"] = producer(tool, args, rigless ? std::vector<std::string>{req.set_path, req.response}
+                                                 : std::vector<std::string>{req.set_path, req.rig, req.calibration, req.response});
   write_manifest(req.record, doc, "capture");
 }
 

@@ -18,7 +18,8 @@ struct CaptureRequest {
   std::string shots = "shots";    // <shots>/<id>/{aim,bracket}.json and the frames
   std::string record;             // rf/capture/1, written last ("" = none, as for --no-merge)
   std::string plan;               // rf/plan/1 kept beside the record: the order (made when missing)
-  std::string rig = "rig/rig.json", calibration = "calibration.json", state = "rig-state.json";
+  std::string rig = "rig/rig.json", calibration = "calibration.json", state = "rig-state.json";  // rig "": no heads
+                                  // to aim, the camera lights the direction itself (no plan, no DMX, brightness 1)
   std::string response = "response.json";
   std::string lock = "rig.lock";
   std::string camera = "sim";     // sim[:SCENE] (the virtual rig as DMX left it), exec:CMD, gphoto2[:MODEL@PORT]

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   tool.app.add_option("-o,--output", req.record, "capture manifest (rf/capture/1), written last");
   tool.app.add_option("--plan", req.plan, "the order (rf/plan/1): read, or made for the missing directions and kept");
   tool.app.add_option("--rig", req.rig, "the heads (rf/rig/1)")->capture_default_str();
+  bool no_rig = false;
+  tool.app.add_flag("--no-rig", no_rig, "no heads to aim: the camera lights each direction itself (sim: the set's "
+                    "direction and kernel; the virtual rig's camera alone, CAMERA=hdr-sim)");
   tool.app.add_option("--calibration", req.calibration, "the calibration (rf/calibration/1)")->capture_default_str();
   tool.app.add_option("--state", req.state, "the rig's last state, read and rewritten (rf/rig-state/1)")->capture_default_str();
   tool.app.add_option("--response", req.response, "the camera's response (rf/response/1)")->capture_default_str();
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
                     "but the rig state");
   return tool.run(argc, argv, [&] {
     req.merge = !no_merge;
+    if (no_rig) req.rig.clear();
     req.exposures_s.clear();
     for (double ms : exposures_ms) req.exposures_s.push_back(ms / 1000);
     req.min_exposure_s = min_exposure_ms / 1000;
