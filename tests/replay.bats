@@ -48,25 +48,91 @@ LP="$ROOT/tests/data/rti/loewenkopf/dirs.lp"
   jq -e 'all(.images[]; .angle_to_request_rad < 1e-7)' c.json  # 9 digits in the .lp
 }
 
-lp_case() {  # content pattern
+lp_case() {  # content pattern [replay options]: refused with one line naming the .lp, nothing written
   mkdir -p case/jpg
   cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" case/jpg/a.jpg
+  cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0005.jpg" "case/jpg/b c.jpg"
   printf "$1" > case/dirs.lp
   fixed-pattern -n 3 -o set.json
-  mkdir -p out
-  run --separate-stderr replay case/dirs.lp --set set.json --out-dir out
+  rm -rf out && mkdir -p out
+  run --separate-stderr replay case/dirs.lp --set set.json --out-dir out "${@:3}"
   [ "$status" -eq 1 ]
   assert_one_line_error replay case/dirs.lp "$2"
   [ -z "$(ls out)" ]
 }
+lp_note() {  # content note...: read, each note one line on stderr, the images written
+  mkdir -p case/jpg
+  cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" case/jpg/a.jpg
+  cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0005.jpg" "case/jpg/b c.jpg"
+  printf "$1" > case/dirs.lp
+  fixed-pattern -n 3 -o set.json
+  rm -rf out && mkdir -p out
+  run --separate-stderr replay case/dirs.lp --set set.json --out-dir out --record c.json
+  [ "$status" -eq 0 ] || { echo "$stderr"; return 1; }
+  [ "$(ls out | wc -l)" -eq 3 ]
+  [ "$(printf '%s\n' "$stderr" | grep -c .)" -eq $(($# - 1)) ] || { echo "$stderr"; return 1; }
+  for n in "${@:2}"; do [[ "$stderr" == *"replay: case/dirs.lp: $n"* ]] || { echo "no note '$n' in: $stderr"; return 1; }; done
+}
 
-@test "replay: a robust .lp reader" {
-  lp_case '2\njpg/a.jpg 0 0 1\n' 'line 1: says 2 images, the file lists 1'
-  lp_case '1\njpg/a.jpg 0 0 2\n' 'line 2: direction (0, 0, 2) is not a unit vector (length 2)'
-  lp_case '1\njpg/b.jpg 0 0 1\n' 'line 2: image jpg/b.jpg does not exist'
+@test "replay: .lp files as real domes write them: notes, not refusals; --strict refuses them" {
+  # light positions, not unit vectors: normalised, said once for the file
+  lp_note '2\njpg/a.jpg 0 0 0.8\njpg/b c.jpg 0.6 0 1.0\n' '2 of 2 light vectors normalised (lengths 0.8 to 1.17: light positions, not unit directions)'
+  jq -e '[.images[].theta_rad] | all(. >= 0)' c.json
+  # a light 0.06 degrees below the horizon goes onto it; a file name with a space; a UTF-8 BOM; no final newline
+  lp_note '\xef\xbb\xbf2\njpg/a.jpg 0 0 1\njpg/b c.jpg 1 0 -0.001' '1 light up to 0.0573 degrees below the horizon put onto it'
+  jq -e '[.images[].theta_rad] | max | . > 1.5707 and . <= 1.5707963267948966' c.json
+  # the count says 3, two listed; a missing image: the entries that exist are used
+  lp_note '3\njpg/a.jpg 0 0 1\njpg/b c.jpg 0.6 0 0.8\n' 'line 1 says 3 images, the file lists 2: the 2 listed are read'
+  lp_note '2\njpg/a.jpg 0 0 1\njpg/x.jpg 0.6 0 0.8\n' '1 image missing (line 3): that light is left out'
+  # an absolute path that exists is read
+  lp_note "1\n$PWD/case/jpg/a.jpg 0 0 1\n"
+  # --strict: each is an error
+  lp_case '2\njpg/a.jpg 0 0 0.8\njpg/b c.jpg 0.6 0 0.8\n' 'line 2: direction (0, 0, 0.8) is not a unit vector (length 0.8)' --strict
+  lp_case '2\njpg/a.jpg 0 0 1\njpg/b c.jpg 1 0 -0.001\n' 'line 3: the light is 0.0573 degrees below the horizon (z = -0.001): allowed without --strict' --strict
+  lp_case '3\njpg/a.jpg 0 0 1\njpg/b c.jpg 0.6 0 0.8\n' 'line 1: says 3 images, the file lists 2' --strict
+  lp_case '2\njpg/a.jpg 0 0 1\njpg/x.jpg 0.6 0 0.8\n' "line 3: image case/jpg/x.jpg does not exist" --strict
+}
+
+@test "replay: what a .lp cannot mean is refused, naming the line" {
+  lp_case '2\njpg/a.jpg 0 0 1\njpg/b c.jpg 1 0 -0.1\n' 'line 3: the light is 5.711 degrees below the horizon (z = -0.1)'
+  lp_case '2\njpg/a.jpg 0 0 1\njpg/b c.jpg 0 0 2\n' 'line 3: the same direction as line 2 (jpg/a.jpg)'
+  lp_case '1\njpg/a.jpg 0 0 0\n' 'line 2: direction (0, 0, 0) has no length'
+  lp_case '1\njpg/x.jpg 0 0 1\n' 'no entry with an image: nothing to read'
+  lp_case "1\n/nowhere/a.jpg 0 0 1\n" 'no entry with an image'
   lp_case '1\njpg/a.jpg 0 zero 1\n' 'line 2: expected "file x y z"'
   lp_case 'many\n' 'line 1: expected the number of images'
   lp_case '' 'empty'
+}
+
+@test "replay: .lp images as 16-bit PNG and TIFF (linear), 8-bit PNG (sRGB), OpenEXR" {
+  mkdir -p case out
+  rig-render --theta-deg 30 --width 8 --height 8 -o case/truth.exr
+  to-png case/truth.exr --linear16 -o case/a.png >/dev/null
+  to-png case/truth.exr --linear16 -o case/b.tif >/dev/null
+  to-png case/truth.exr -o case/c.png >/dev/null   # 8-bit sRGB, exposure 0
+  cp case/truth.exr case/d.exr
+  printf '4\na.png 0 0 1\nb.tif 0.6 0 0.8\nc.png -0.6 0 0.8\nd.exr 0 0.6 0.8\n' > case/dirs.lp
+  printf '{"schema": "rf/set/1", "convention": "rf-zup", "iteration": 0, "directions": [%s]}\n' \
+    '{"id": 0, "theta_rad": 0, "phi_rad": 0}, {"id": 1, "theta_rad": 0.6435, "phi_rad": 0}, {"id": 2, "theta_rad": 0.6435, "phi_rad": 3.14159265}, {"id": 3, "theta_rad": 0.6435, "phi_rad": 1.5707963}' > four.json
+  replay case/dirs.lp --set four.json --out-dir out --record c.json
+  jq -e '[.images[].source_id] == [0, 1, 2, 3]' c.json
+  # 16-bit linear: to half a 16-bit step (7.6e-6, relative 7.6e-4 at the 1e-2 floor); 8-bit sRGB: to 8-bit steps
+  # through the curve; OpenEXR exactly
+  for i in 0 1; do jq -e '.worst < 1e-3' <<<"$(exr-rel out/$i.exr case/truth.exr 1e-2 0.999)"; done
+  jq -e '.worst < 0.03' <<<"$(exr-rel out/2.exr case/truth.exr 1e-2 0.999)"
+  jq -e '.worst == 0' <<<"$(exr-rel out/3.exr case/truth.exr 1e-9 1e9)"
+}
+
+@test "replay: images of another size than the first are refused, naming the odd one" {
+  mkdir -p case/jpg out
+  cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" case/jpg/a.jpg
+  rig-render --theta-deg 40 --width 8 --height 8 -o case/b.exr
+  printf '2\njpg/a.jpg 0 0 1\nb.exr 0.6 0 0.8\n' > case/dirs.lp
+  fixed-pattern -n 2 | jq '.directions = [.directions[0] | .theta_rad = 0.6435 | .phi_rad = 0]' > one.json   # toward b.exr
+  run --separate-stderr replay case/dirs.lp --set one.json --out-dir out
+  [ "$status" -eq 1 ]
+  assert_one_line_error replay case/b.exr "is 8x8, the first image (case/jpg/a.jpg) "
+  [ -z "$(ls out)" ]
 }
 
 @test "replay: blank lines, trailing spaces and CRLF are fine" {

@@ -1,11 +1,16 @@
 #include "rig/replay.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "hdr/bracket.hpp"
 #include "image/jpeg.hpp"
+#include "image/png.hpp"
 #include "sphere/direction_set.hpp"
 
 namespace rf {
@@ -23,48 +28,124 @@ std::string lower(std::string s) {
 }
 }  // namespace
 
-std::vector<LpEntry> read_lp(const std::string& path) {
-  std::istringstream in(read_text(path));
+LpRead read_lp(const std::string& path, bool strict) {
+  std::string text = read_text(path);
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // a UTF-8 byte-order mark
+  std::istringstream in(text);
   std::string line;
-  int lineno = 0;
+  int lineno = 0, count_line = 0;
   long count = -1;
-  int count_line = 0;
-  std::vector<LpEntry> out;
+  LpRead r;
   const std::string dir = folder_of(path);
+  auto num = [](const std::string& t, double* v) {
+    char* end = nullptr;
+    *v = std::strtod(t.c_str(), &end);
+    return !t.empty() && *end == 0;
+  };
+  int normalised = 0, onto_horizon = 0;
+  double len_min = 1e300, len_max = 0, below_max = 0;
+  std::vector<int> missing;
+  const double separation = std::sin(0.001 * M_PI / 180);  // the triangulation's (TriangulationOptions)
   while (std::getline(in, line)) {
     ++lineno;
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    line.erase(0, first);
     const std::string where = "line " + std::to_string(lineno);
-    std::istringstream ls(line);
     if (count < 0) {
+      std::istringstream ls(line);
       if (!(ls >> count) || count < 0 || !(ls >> std::ws).eof())
         throw Error(path, where, "expected the number of images, got \"" + line + "\"");
       count_line = lineno;
       continue;
     }
-    LpEntry e;
-    double x, y, z;
-    if (!(ls >> e.file >> x >> y >> z) || !(ls >> std::ws).eof())
+    // the last three fields are the vector; what comes before them, spaces and all, is the file
+    std::vector<size_t> starts;
+    for (size_t i = 0; i < line.size(); ++i)
+      if (!std::isspace(static_cast<unsigned char>(line[i])) && (i == 0 || std::isspace(static_cast<unsigned char>(line[i - 1]))))
+        starts.push_back(i);
+    double x = 0, y = 0, z = 0;
+    auto field = [&](size_t k) {
+      const size_t end = line.find_first_of(" \t", starts[k]);
+      return line.substr(starts[k], end == std::string::npos ? std::string::npos : end - starts[k]);
+    };
+    const size_t n = starts.size();
+    if (n < 4 || !num(field(n - 3), &x) || !num(field(n - 2), &y) || !num(field(n - 1), &z))
       throw Error(path, where, "expected \"file x y z\", got \"" + line + "\"");
+    LpEntry e;
+    e.file = line.substr(0, starts[n - 3]);
+    while (!e.file.empty() && std::isspace(static_cast<unsigned char>(e.file.back()))) e.file.pop_back();
     Vec3 v(x, y, z);
     if (!v.allFinite()) throw Error(path, where, "direction is not finite");
     const double len = v.norm();
+    if (len < 1e-9) throw Error(path, where, "direction (0, 0, 0) has no length");
     if (std::abs(len - 1) > 1e-3) {
-      std::ostringstream msg;
-      msg << "direction (" << x << ", " << y << ", " << z << ") is not a unit vector (length " << len << ")";
-      throw Error(path, where, msg.str());
+      if (strict) {
+        std::ostringstream msg;
+        msg << "direction (" << x << ", " << y << ", " << z << ") is not a unit vector (length " << len << ")";
+        throw Error(path, where, msg.str());
+      }
+      ++normalised, len_min = std::min(len_min, len), len_max = std::max(len_max, len);
     }
     e.dir = v / len;
-    if (e.dir.z() < -1e-9) throw Error(path, where, "direction points away from the camera (z < 0)");
-    if (!file_exists(dir + "/" + e.file)) throw Error(path, where, "image " + e.file + " does not exist");
-    out.push_back(e);
+    if (e.dir.z() < 0) {
+      const double below = std::asin(-e.dir.z()) * 180 / M_PI;
+      if (below > 1 || strict) {
+        std::ostringstream msg;
+        msg.precision(4);
+        msg << "the light is " << below << " degrees below the horizon (z = " << z << ")"
+            << (below > 1 ? "" : ": allowed without --strict (it goes onto the horizon)");
+        throw Error(path, where, msg.str());
+      }
+      e.dir.z() = 0;
+      e.dir.normalize();
+      ++onto_horizon, below_max = std::max(below_max, below);
+    }
+    for (size_t k = 0; k < r.entries.size(); ++k)
+      if ((r.entries[k].dir - e.dir).norm() < separation)
+        throw Error(path, where, "the same direction as line " + std::to_string(r.lines[k]) + " (" + r.entries[k].file + ")");
+    const std::string image = !e.file.empty() && e.file[0] == '/' ? e.file : dir + "/" + e.file;
+    if (!file_exists(image)) {
+      if (strict) throw Error(path, where, "image " + image + " does not exist");
+      missing.push_back(lineno);
+      continue;
+    }
+    r.entries.push_back(e);
+    r.lines.push_back(lineno);
   }
   if (count < 0) throw Error(path, "", "empty: expected the number of images on the first line");
-  if (static_cast<long>(out.size()) != count)
-    throw Error(path, "line " + std::to_string(count_line),
-                "says " + std::to_string(count) + " images, the file lists " + std::to_string(out.size()));
-  return out;
+  const long listed = static_cast<long>(r.entries.size() + missing.size());
+  if (listed != count) {
+    const std::string msg = "line " + std::to_string(count_line) + " says " + std::to_string(count) + " images, the file lists " +
+                            std::to_string(listed);
+    if (strict) throw Error(path, "line " + std::to_string(count_line), "says " + std::to_string(count) + " images, the file lists " + std::to_string(listed));
+    r.notes.push_back(path + ": " + msg + ": the " + std::to_string(listed) + " listed are read");
+  }
+  if (normalised) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << path << ": " << normalised << " of " << listed << " light vectors normalised (lengths " << len_min << " to "
+        << len_max << ": light positions, not unit directions)";
+    r.notes.push_back(msg.str());
+  }
+  if (onto_horizon) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << path << ": " << onto_horizon << " light" << (onto_horizon > 1 ? "s" : "") << " up to " << below_max
+        << " degrees below the horizon put onto it";
+    r.notes.push_back(msg.str());
+  }
+  if (!missing.empty()) {
+    std::string ls;
+    for (size_t k = 0; k < missing.size() && k < 10; ++k) ls += (k ? ", " : "") + std::to_string(missing[k]);
+    if (missing.size() > 10) ls += ", ...";
+    r.notes.push_back(path + ": " + std::to_string(missing.size()) + " image" + (missing.size() > 1 ? "s" : "") +
+                      " missing (line" + (missing.size() > 1 ? "s " : " ") + ls + "): " + (missing.size() > 1 ? "those" : "that") +
+                      " light" + (missing.size() > 1 ? "s are" : " is") + " left out");
+  }
+  if (r.entries.empty()) throw Error(path, "", "no entry with an image: nothing to read");
+  return r;
 }
 
 std::string lp_text(const std::vector<LpEntry>& entries) {
@@ -75,17 +156,19 @@ std::string lp_text(const std::vector<LpEntry>& entries) {
   return s.str();
 }
 
-DenseSource open_dense_source(const std::string& spec) {
+DenseSource open_dense_source(const std::string& spec, std::vector<std::string>* notes, bool strict) {
   DenseSource s;
   if (ends_with(lower(spec), ".lp")) {
     s.root = folder_of(spec);
     s.convention = "rti-lp";
     s.kernel = "rti";
-    const auto entries = read_lp(spec);
-    for (size_t i = 0; i < entries.size(); ++i) {
+    const LpRead lp = read_lp(spec, strict);
+    if (notes) *notes = lp.notes;
+    for (size_t i = 0; i < lp.entries.size(); ++i) {
       s.ids.push_back(static_cast<int>(i));
-      s.dirs.push_back(entries[i].dir);
-      s.files.push_back(s.root + "/" + entries[i].file);
+      s.dirs.push_back(lp.entries[i].dir);
+      const std::string& f = lp.entries[i].file;
+      s.files.push_back(f[0] == '/' ? f : s.root + "/" + f);
     }
     return s;
   }
@@ -113,7 +196,22 @@ int nearest(const DenseSource& s, const Vec3& d) {
 Image read_source_image(const DenseSource& s, int i) {
   const std::string& f = s.files[i];
   const std::string l = lower(f);
-  Image img = (ends_with(l, ".jpg") || ends_with(l, ".jpeg")) ? read_jpeg_linear(f) : read_exr(f);
+  Image img;
+  if (ends_with(l, ".jpg") || ends_with(l, ".jpeg")) {
+    img = read_jpeg_linear(f);
+  } else if (ends_with(l, ".png") || ends_with(l, ".tif") || ends_with(l, ".tiff")) {
+    double saturation = 0;
+    if (is_linear_frame(f)) {
+      img = read_linear_frame(f, &saturation);  // 16-bit: linear
+    } else {  // 8-bit PNG: sRGB, as an RTI capture's JPEG
+      const Image8 codes = read_png(f);
+      img.width = codes.width, img.height = codes.height;
+      img.rgb.resize(codes.rgb.size());
+      for (size_t k = 0; k < codes.rgb.size(); ++k) img.rgb[k] = srgb_to_linear(codes.rgb[k] / 255.0f);
+    }
+  } else {
+    img = read_exr(f);
+  }
   check_finite(img, f);
   return img;
 }

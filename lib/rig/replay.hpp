@@ -12,14 +12,24 @@
 namespace rf {
 
 struct LpEntry {
-  std::string file;  // as written in the .lp (relative to the .lp's folder)
+  std::string file;  // as written in the .lp (relative to the .lp's folder, or absolute)
   Vec3 dir;
 };
 
-// Robust reader: blank lines and trailing spaces or CR are ignored; a count that does not match the entries,
-// a line that is not "file x y z", a vector not of unit length (within 1e-3; within it, normalised), a direction
-// below the horizon, or a missing image file is an error naming the line.
-std::vector<LpEntry> read_lp(const std::string& path);
+// .lp files as real light domes write them (cnr-isti-vclab/relight reads them so): a UTF-8 byte-order mark, CRLF,
+// blank or whitespace-only lines and no final newline are fine; a file name may hold spaces (the last three numbers
+// on the line are the vector); light positions rather than unit vectors are normalised; a light up to 1 degree
+// below the horizon goes onto it. A count that differs from the entries, or an entry whose image is missing, is a
+// note (the entries with an image are used). Each of these is said once per file, in `notes`; with `strict`, each
+// is an error. Always errors, naming the line: not "file x y z", a vector that is not finite or zero, a light more
+// than 1 degree below the horizon, the same direction on two lines (within the triangulation's separation), no
+// entry left. An absolute image path is read as it is.
+struct LpRead {
+  std::vector<LpEntry> entries;
+  std::vector<int> lines;          // the line of each entry
+  std::vector<std::string> notes;  // "FILE: what was done", one per kind
+};
+LpRead read_lp(const std::string& path, bool strict = false);
 std::string lp_text(const std::vector<LpEntry>& entries);
 
 struct DenseSource {
@@ -29,11 +39,12 @@ struct DenseSource {
   std::vector<std::string> files;  // full paths
 };
 
-// `spec` is a folder holding set.json (images in <folder>/images/<id>.exr) or an .lp file.
-DenseSource open_dense_source(const std::string& spec);
+// `spec` is a folder holding set.json (images in <folder>/images/<id>.exr) or an .lp file (its notes in *notes).
+DenseSource open_dense_source(const std::string& spec, std::vector<std::string>* notes = nullptr, bool strict = false);
 // Index of the recorded direction nearest to d (ties: the lower index).
 int nearest(const DenseSource& s, const Vec3& d);
-// The recorded image (EXR as is; JPEG decoded to linear through the sRGB curve).
+// The recorded image: OpenEXR as it is; 16-bit PNG and TIFF linear (0-65535 for 0-1); 8-bit JPEG and PNG decoded
+// to linear through the sRGB curve.
 Image read_source_image(const DenseSource& s, int index);
 
 }  // namespace rf

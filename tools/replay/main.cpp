@@ -1,6 +1,8 @@
 // replay: the replay camera. Captures a set's directions from a dense data set (ours, or an RTI .lp capture):
 // each requested direction gets the image of the nearest recorded one, and the record says which was used.
 
+#include <cstdio>
+
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
@@ -18,8 +20,13 @@ int main(int argc, char** argv) {
   tool.app.add_option("--id", id, "only this id");
   tool.app.add_option("--out-dir", out_dir, "write <dir>/<id>.exr (linear), skipping those already there")->required();
   tool.app.add_option("--record", record, "capture manifest (rf/capture/1) to write once all are done");
+  bool strict = false;
+  tool.app.add_flag("--strict", strict, ".lp: refuse what is otherwise a note (vectors not of unit length, lights just below "
+                    "the horizon, a count that differs from the entries, missing images)");
   return tool.run(argc, argv, [&] {
-    const rf::DenseSource src = rf::open_dense_source(source);
+    std::vector<std::string> notes;
+    const rf::DenseSource src = rf::open_dense_source(source, &notes, strict);
+    for (const auto& n : notes) std::fprintf(stderr, "%s: %s\n", tool.name().c_str(), n.c_str());
     const rf::DirectionSet set = rf::read_set(set_path);
     rf::json imgs = rf::json::array();
     int width = 0, height = 0;
@@ -31,6 +38,10 @@ int main(int argc, char** argv) {
       const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
       if (!rf::keep_existing_image(tool.name(), path, first.width, first.height)) {
         rf::Image img = rf::read_source_image(src, k);
+        if (img.width != first.width || img.height != first.height)
+          throw rf::Error(src.files[k], "", "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
+                                                src.files[0] + ") " + std::to_string(first.width) + "x" + std::to_string(first.height) +
+                                                ": a capture's images must all be one size");
         width = img.width, height = img.height;
         img.attrs["id"] = std::to_string(set.ids[i]);
         img.attrs["kernel"] = src.kernel;
