@@ -83,9 +83,9 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   jq -e '[.images[].theta_rad] | max | . > 1.5707 and . <= 1.5707963267948966' c.json
   # the count says 3, two listed; a missing image: the entries that exist are used
   lp_note '3\njpg/a.jpg 0 0 1\njpg/b c.jpg 0.6 0 0.8\n' 'line 1 says 3 images, the file lists 2: the 2 listed are read'
-  lp_note '2\njpg/a.jpg 0 0 1\njpg/x.jpg 0.6 0 0.8\n' '1 image missing (line 3): that light is left out'
+  lp_note '2\njpg/a.jpg 0 0 1\njpg/x.jpg 0.6 0 0.8\n' '1 image missing (line 3 case/jpg/x.jpg): that light is left out'
   # an absolute path that exists is read
-  lp_note "1\n$PWD/case/jpg/a.jpg 0 0 1\n"
+  lp_note "1\n$PWD/case/jpg/a.jpg 0 0 1\n" "1 image is outside the .lp's folder (an absolute path or ../): the capture is not in one folder"
   # --strict: each is an error
   lp_case '2\njpg/a.jpg 0 0 0.8\njpg/b c.jpg 0.6 0 0.8\n' 'line 2: direction (0, 0, 0.8) is not a unit vector (length 0.8)' --strict
   lp_case '2\njpg/a.jpg 0 0 1\njpg/b c.jpg 1 0 -0.001\n' 'line 3: the light is 0.0573 degrees below the horizon (z = -0.001): allowed without --strict' --strict

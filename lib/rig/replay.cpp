@@ -45,6 +45,8 @@ LpRead read_lp(const std::string& path, bool strict) {
   int normalised = 0, onto_horizon = 0;
   double len_min = 1e300, len_max = 0, below_max = 0;
   std::vector<int> missing;
+  std::vector<std::string> missing_files;
+  int outside = 0;
   const double separation = std::sin(0.001 * M_PI / 180);  // the triangulation's (TriangulationOptions)
   while (std::getline(in, line)) {
     ++lineno;
@@ -108,9 +110,10 @@ LpRead read_lp(const std::string& path, bool strict) {
     const std::string image = !e.file.empty() && e.file[0] == '/' ? e.file : dir + "/" + e.file;
     if (!file_exists(image)) {
       if (strict) throw Error(path, where, "image " + image + " does not exist");
-      missing.push_back(lineno);
+      missing.push_back(lineno), missing_files.push_back(image);
       continue;
     }
+    if (e.file[0] == '/' || e.file.rfind("../", 0) == 0) ++outside;
     r.entries.push_back(e);
     r.lines.push_back(lineno);
   }
@@ -138,12 +141,16 @@ LpRead read_lp(const std::string& path, bool strict) {
   }
   if (!missing.empty()) {
     std::string ls;
-    for (size_t k = 0; k < missing.size() && k < 10; ++k) ls += (k ? ", " : "") + std::to_string(missing[k]);
-    if (missing.size() > 10) ls += ", ...";
+    for (size_t k = 0; k < missing.size() && k < 5; ++k)
+      ls += (k ? ", " : "") + std::to_string(missing[k]) + " " + missing_files[k];
+    if (missing.size() > 5) ls += ", ...";
     r.notes.push_back(path + ": " + std::to_string(missing.size()) + " image" + (missing.size() > 1 ? "s" : "") +
                       " missing (line" + (missing.size() > 1 ? "s " : " ") + ls + "): " + (missing.size() > 1 ? "those" : "that") +
                       " light" + (missing.size() > 1 ? "s are" : " is") + " left out");
   }
+  if (outside)
+    r.notes.push_back(path + ": " + std::to_string(outside) + " image" + (outside > 1 ? "s are" : " is") +
+                      " outside the .lp's folder (an absolute path or ../): the capture is not in one folder");
   if (r.entries.empty()) throw Error(path, "", "no entry with an image: nothing to read");
   return r;
 }
