@@ -143,3 +143,26 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   replay ok/dirs.lp --set set.json --out-dir out
   [ "$(ls out | wc -l)" -eq 3 ]
 }
+
+@test "lp-import: an RTI capture becomes a dense set that replay, triangulate and sse-eval read" {
+  run --separate-stderr lp-import "$LP" -o imp
+  [ "$status" -eq 0 ]
+  [ "$(jq '.directions | length' imp/set.json)" -eq 60 ] && [ "$(ls imp/images | wc -l)" -eq 60 ]
+  jq -e '.convention == "rti-lp" and .producer.tool == "lp-import"' imp/set.json
+  # the directions are the .lp's, normalised, in its own frame; the image is the JPEG through the sRGB curve
+  want=$(sed -n 2p "$LP" | awk '{print $2, $3, $4}')
+  got=$(jq -r '.directions[0] | [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)] | map(tostring) | join(" ")' imp/set.json)
+  jq -e -n --argjson a "[${want// /,}]" --argjson b "[${got// /,}]" '[range(3) as $i | ($a[$i] - $b[$i]) | fabs] | max < 1e-6'
+  grep -q "^0  .*Loewenkopf_klein_0001.jpg$" imp/SOURCE.txt
+  mkdir -p direct && replay "$LP" --set imp/set.json --id 0 --out-dir direct
+  jq -e '.worst == 0' <<<"$(exr-rel imp/images/0.exr direct/0.exr 1e-9 1e9)"
+  # the folder is a dense set like our own: replay answers from it exactly at its directions
+  mkdir -p again && replay imp --set imp/set.json --out-dir again --record again.json
+  jq -e 'all(.images[]; .angle_to_request_rad < 1e-9)' again.json
+  triangulate imp/set.json -o imp/tri.json
+  sse-eval imp/tri.json --images imp/images --reference imp/set.json --reference-images imp/images -o e.json
+  jq -e '.totals.relative_sse < 1e-12' e.json   # its own directions: exact
+  # and lp-export of the capture writes the directions that were lit
+  lp-export again.json -o back.lp
+  [ "$(head -1 back.lp)" -eq 60 ]
+}
