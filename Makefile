@@ -122,6 +122,7 @@ bench-run: all build/bench-geometry build/bench-exr-read build/png-diff build/be
 	tests/bench/bench-viewer.sh
 	tests/bench/bench-hdr.sh
 	tests/bench/bench-rig.sh
+	tests/bench/bench-loo.sh
 
 # the parts alone
 bench-geometry: deps
@@ -138,6 +139,9 @@ bench-hdr: deps
 	$(MAKE) --no-print-directory all build/bench-hdr build/exr-rel && tests/bench/bench-hdr.sh
 bench-rig: deps
 	$(MAKE) --no-print-directory all && tests/bench/bench-rig.sh
+bench-loo: deps
+	scripts/install-deps bench
+	$(MAKE) --no-print-directory all && tests/bench/bench-loo.sh
 bench-viewer: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory all build/png-diff && tests/bench/bench-viewer.sh
@@ -165,5 +169,5 @@ view: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig demo report view clean
+.PHONY: all deps test test-run sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

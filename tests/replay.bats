@@ -166,3 +166,21 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   lp-export again.json -o back.lp
   [ "$(head -1 back.lp)" -eq 60 ]
 }
+
+@test "sse-eval --loo: each light of a real capture predicted from the others, equal to leaving it out for real" {
+  lp-import "$LP" -o imp 2>/dev/null
+  triangulate imp/set.json -o imp/tri.json
+  sse-eval imp/tri.json --images imp/images --loo -o loo.json
+  jq -e '.mode == "loo" and .references == 60 and (.per_direction | length) == 60 and .relative_sse > 0.01' loo.json
+  # independently: for every light, the set without it triangulated anew, and that field evaluated at the light
+  for id in $(jq '.directions[].id' imp/set.json); do
+    jq --argjson id "$id" '.directions |= map(select(.id != $id))' imp/set.json > without.json
+    jq --argjson id "$id" '.directions |= map(select(.id == $id))' imp/set.json > only.json
+    triangulate without.json -o without-tri.json
+    sse-eval without-tri.json --images imp/images --reference only.json --reference-images imp/images -o one.json 2>/dev/null
+    jq -n --argjson id "$id" --slurpfile a loo.json --slurpfile b one.json \
+      '($a[0].per_direction[] | select(.id == $id) | .sse) as $x | $b[0].total_sse as $y | [$id, $x, $y, (($x - $y) | fabs) <= 1e-9 * ([1, $y] | max)]'
+  done | jq -s -e 'map(select(.[3] | not)) as $bad | if ($bad | length) == 0 then true else error("differ: \($bad)") end'
+  # the totals are the sums
+  jq -e '((.per_direction | map(.sse) | add) - .total_sse | fabs) < 1e-9 * .total_sse' loo.json
+}

@@ -1,5 +1,5 @@
 // sse-eval: the error of a reflectance field against a dense reference set (paper section 8.3.1, Figs. 6-7), or of
-// one rendering against another in the same light.
+// one rendering against another in the same light; --loo: of each of a field's images predicted from the others.
 
 #include <cstdio>
 #include <future>
@@ -11,6 +11,7 @@
 #include "field/field.hpp"
 #include "light/interpolation.hpp"
 #include "mesh/triangulation_io.hpp"
+#include "refine/leave_one_out.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
   std::string tri_path, images = "images", ref_set, ref_images, render, against, out = "-", scheme_s = "solid-angle";
   std::vector<int> roi_v;
   int box = 1;
-  bool quiet = false, any_kernel = false;
+  bool quiet = false, any_kernel = false, loo = false;
   tool.app.add_option("TRI", tri_path, "triangulation of the field (rf/tri/1)");
   tool.app.add_option("--images", images, "folder of the field's images, <id>.exr")->capture_default_str();
   tool.app.add_option("--reference", ref_set, "reference directions (rf/set/1)");
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
   tool.app.add_option("-o,--output", out, "evaluation (rf/eval/1), - for stdout")->capture_default_str();
   tool.app.add_flag("--any-kernel", any_kernel, "references may be taken with another kernel than the field (a "
                                              "two-level field against a narrow reference)");
+  tool.app.add_flag("--loo", loo, "leave-one-out: each of the field's own images against its prediction from the "
+                                 "others (a capture with no held-out reference)");
   tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
     rf::Roi roi;
@@ -56,6 +59,50 @@ int main(int argc, char** argv) {
       doc["mode"] = "images";
       finish(rf::sse(a, b), rf::sum_squares(b), static_cast<long>(a.width) * a.height);
       doc["producer"] = rf::producer(tool.name(), tool.args(), {render, against});
+      rf::write_manifest(out, doc, "eval");
+      return;
+    }
+    if (loo) {
+      if (tri_path.empty() || !ref_set.empty()) throw rf::UsageError("--loo", "needs TRI and no --reference: the field is its own reference");
+      const rf::Triangulation t = rf::read_tri(tri_path);
+      const rf::Scheme scheme = rf::parse_scheme(scheme_s);
+      // every image read once, cropped and filtered, held in memory
+      rf::Image like = rf::read_field_image(rf::image_path(images, t.ids[0]));
+      like.rgb.clear();
+      const size_t n = t.ids.size();
+      std::vector<rf::Image> field(n);
+      for (size_t i = 0; i < n; ++i) field[i] = prep(rf::image_path(images, t.ids[i]), &like);
+      std::vector<double> errs(n), own(n);
+      rf::Progress progress(tool.name(), "directions", n, quiet);
+#pragma omp parallel for schedule(dynamic) num_threads(rf::thread_count())
+      for (long i = 0; i < static_cast<long>(n); ++i) {
+        const rf::Lambda l = rf::leave_one_out_lambda(t, static_cast<int>(i), scheme);
+        rf::Image pred = field[i];
+        for (size_t k = 0; k < pred.rgb.size(); ++k) {
+          double v = 0;
+          for (int c = 0; c < 3; ++c)
+            if (l.v[c] >= 0) v += l.w[c] * field[l.v[c]].rgb[k];
+          pred.rgb[k] = static_cast<float>(v);
+        }
+        errs[i] = rf::sse(pred, field[i]);
+        own[i] = rf::sum_squares(field[i]);
+      }
+      progress.update(n);
+      rf::json per = rf::json::array();
+      double total = 0, ss = 0, mx = 0;
+      for (size_t i = 0; i < n; ++i) {
+        per.push_back({{"id", t.ids[i]}, {"theta_rad", rf::theta_of(t.dirs[i])}, {"phi_rad", rf::phi_of(t.dirs[i])},
+                       {"sse", errs[i]}, {"relative_sse", own[i] > 0 ? rf::json(errs[i] / own[i]) : rf::json(nullptr)}});
+        total += errs[i], ss += own[i], mx = std::max(mx, errs[i]);
+      }
+      doc["mode"] = "loo";
+      doc["triangulation"] = tri_path;
+      doc["scheme"] = scheme_s;
+      doc["per_direction"] = per;
+      doc["max_sse"] = mx;
+      doc["references"] = n;
+      finish(total, ss, static_cast<long>(field[0].width) * field[0].height);
+      doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path});
       rf::write_manifest(out, doc, "eval");
       return;
     }
