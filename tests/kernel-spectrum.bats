@@ -35,7 +35,7 @@ load helpers
 }
 
 @test "kernel-spectrum: from a calibration photograph of the rig's spot (rig-calibrate's fish-eye)" {
-  rig-calibrate shoot --pan-deg 40,40 --tilt-deg 195,195 --size 256 --out-dir photos
+  rig-calibrate shoot --rig "$ROOT/tests/data/rig.json" --pan-deg 40,40 --tilt-deg 195,195 --size 256 --out-dir photos
   kernel-spectrum --image photos/h0-p040-t195.exr --projection fisheye --fisheye-radius 102.4 -o p.json
   # the heads' 2 degree spot is sharper than the built-in narrow kernel (a 9 degree cone): higher cut-offs
   jq -e --slurpfile n <(kernel-spectrum --kernel narrow) '.v10 > $n[0].v10 and .v50 > $n[0].v50 and .v50 < .v10' p.json
