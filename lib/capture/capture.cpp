@@ -94,7 +94,9 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       CaptureTimes times;
       times.exposure_s = 0;
       for (double t : req.exposures_s) times.exposure_s += t;
-      json doc = plan_document(set, req.set_path, cal, rig, state, scope, times);
+      // from the heads at rest, not from where they are: where a killed step left them must not change the plan
+      // (its head choices change the images), so that a resumed session is the same as an uninterrupted one
+      json doc = plan_document(set, req.set_path, cal, rig, read_rig_state("", rig), scope, times);
       doc["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration});
       write_manifest(req.plan, doc, "plan");
     }
