@@ -67,11 +67,11 @@ $(SESSION)/iter/$(2)/tri.json: $(SESSION)/iter/$(2)/set.json
 	$$(step) $(BIN)/triangulate iter/$(2)/set.json -o iter/$(2)/tri.json
 
 $(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json
-	@mkdir -p $(SESSION)/iter/$(4)
+	@mkdir -p $(SESSION)/iter/$(4) $(SESSION)/cache/stats
 	$(RF_ROOT)/pipelines/step $(SESSION) iter/$(4)/set.json $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
 	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) --scheme $(SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(3)/inner.json \
-	  --errors iter/$(2)/errors.json --inner iter/$(2)/inner.json -o iter/$(4)/set.json
+	  --errors iter/$(2)/errors.json --inner iter/$(2)/inner.json -o iter/$(4)/set.json --stats cache/stats/$(2).json
 endef
 # iteration(number j, its name, the name of j - 1, of j + 1)
 $(foreach k,$(wordlist 2,$(words $(ITERS)),$(ITERS)),\

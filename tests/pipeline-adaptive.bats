@@ -15,16 +15,14 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   run adaptive SESSION=s N0=48 ITERATIONS=3 M=8 TOLERANCE=0
   [[ "$output" == *"Nothing to be done"* ]]
   # a side output deleted is written again by its step (refine-next, one grouped target with the next set), and
-  # the session ends as it was (errors.json but for its counts of what the caches held); no image is captured again
-  md5sum s/iter/*/set.json s/iter/*/tri.json s/iter/*/inner.json s/renders/*.exr s/eval/*.json > sums
-  for f in s/iter/*/errors.json; do jq -S 'del(.pairs_computed, .pairs_reused, .images_read, .images_from_cache)' "$f" > "$f.want"; done
+  # the session ends byte-identical; no image is captured again
+  md5sum s/iter/*/set.json s/iter/*/tri.json s/iter/*/inner.json s/iter/*/errors.json s/renders/*.exr s/eval/*.json > sums
   rm s/iter/001/errors.json s/iter/002/inner.json
   touch -d '2000-01-01' s/images/0.exr
   run adaptive SESSION=s N0=48 ITERATIONS=3 M=8 TOLERANCE=0
   [ "$status" -eq 0 ]
   [ "$(grep -c 'refine-next iter/001/set.json' <<<"$output")" -eq 1 ]
   md5sum -c --quiet sums
-  for f in s/iter/*/errors.json; do cmp <(jq -S 'del(.pairs_computed, .pairs_reused, .images_read, .images_from_cache)' "$f") "$f.want"; done
   [ "$(stat -c %Y s/images/0.exr)" -eq "$(date -d '2000-01-01' +%s)" ]
 }
 

@@ -98,13 +98,12 @@ setup() {
   refine-next set.json --tri tri.json -m 8 -o s1.json --errors e0.json --inner i0.json
   rig-render --scene bottle --set s1.json --out-dir images --width 24 --height 24
   triangulate s1.json -o t1.json
-  refine-next s1.json --tri t1.json -m 8 --cache i0.json -o a.json --errors ea.json --inner ia.json
-  refine-next s1.json --tri t1.json -m 8 -o b.json --errors eb.json --inner ib.json
-  jq -e '.pairs_reused > 0 and .images_read < 72' ea.json
-  jq -e '.pairs_reused == 0 and .images_read == 72' eb.json
+  refine-next s1.json --tri t1.json -m 8 --cache i0.json -o a.json --errors ea.json --inner ia.json --stats sa.json
+  refine-next s1.json --tri t1.json -m 8 -o b.json --errors eb.json --inner ib.json --stats sb.json
+  jq -e '.pairs_reused > 0 and .images_read < 72' sa.json
+  jq -e '.pairs_reused == 0 and .images_read == 72' sb.json
   cmp <(jq 'del(.producer)' a.json) <(jq 'del(.producer)' b.json)
-  cmp <(jq 'del(.producer, .pairs_reused, .pairs_computed, .images_read)' ea.json) \
-      <(jq 'del(.producer, .pairs_reused, .pairs_computed, .images_read)' eb.json)
+  cmp <(jq 'del(.producer)' ea.json) <(jq 'del(.producer)' eb.json)
   cmp ia.json ib.json
 }
 

@@ -269,11 +269,11 @@ fixed_mk() { make --no-print-directory -s -f "$ROOT/pipelines/fixed.mk" WIDTH=16
 @test "refine-next does not reuse inner products computed from images of another size" {
   field
   refine-next set.json --tri tri.json --images img -m 4 --errors e.json --inner i.json -o next.json
-  refine-next set.json --tri tri.json --images img -m 4 --cache i.json --errors e2.json --inner i2.json -o next2.json
-  jq -e '.pairs_computed == 0 and .pairs_reused > 0' e2.json
+  refine-next set.json --tri tri.json --images img -m 4 --cache i.json --errors e2.json --inner i2.json -o next2.json --stats s2.json
+  jq -e '.pairs_computed == 0 and .pairs_reused > 0' s2.json
   # the same ids captured again at another size: the cache is of other images
   rm -r img; mkdir img
   rig-render --scene bottle --set set.json --out-dir img --width 24 --height 24 -q
-  refine-next set.json --tri tri.json --images img -m 4 --cache i.json --errors e3.json --inner i3.json -o next3.json
-  jq -e '.pairs_reused == 0 and .pairs_computed > 0' e3.json
+  refine-next set.json --tri tri.json --images img -m 4 --cache i.json --errors e3.json --inner i3.json -o next3.json --stats s3.json
+  jq -e '.pairs_reused == 0 and .pairs_computed > 0' s3.json
 }

@@ -142,9 +142,9 @@ for round in 1 2; do
       rm -f "$A/cache/analysis/$id.exr.f32"
     done
     ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/r.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
-        -m "$m" --cache iter/$pj/inner.json --analysis-cache cache/analysis --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" )
+        -m "$m" --cache iter/$pj/inner.json --analysis-cache cache/analysis --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" --stats "$T/st.json" )
     /usr/bin/time -f '%e %U %S' -o "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
-    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions | length) \(.images_from_cache)"' "$T/e.json")" >> "$W/speed.txt.$round"
+    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions) \(.images_from_cache)"' "$T/st.json")" >> "$W/speed.txt.$round"
     rm -rf "$T"
   done
 done

@@ -15,7 +15,7 @@
 
 int main(int argc, char** argv) {
   rf::Tool tool("refine-next", "One adaptive iteration: each direction's error, the worst triangles, the next set.");
-  std::string set_path, tri_path, out, errors_path, inner_out, cache_path;
+  std::string set_path, tri_path, out, errors_path, inner_out, cache_path, stats_path;
   rf::RefineOptions opt;
   double min_radius_deg = 2;
   std::string measure = rf::error_measure_name(opt.measure), scheme = rf::scheme_name(opt.scheme);
@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
       ->required();
   tool.app.add_option("--inner", inner_out, "inner products of this iteration, for the next (rf/inner/1)");
   tool.app.add_option("--cache", cache_path, "inner products of the previous iteration (reused when present)");
+  tool.app.add_option("--stats", stats_path, "what the caches saved this run: pairs computed and reused, images read "
+                      "and from the analysis cache (rf/refine-stats/1)");
   tool.app.add_option("-m", opt.m, "directions added per iteration")->capture_default_str()->check(CLI::Range(1, 100000));
   tool.app.add_option("--min-radius-deg", min_radius_deg, "do not refine triangles with a smaller circumradius")
       ->check(CLI::Range(0.0, 90.0))->capture_default_str();
@@ -144,9 +146,7 @@ int main(int argc, char** argv) {
                     {"iteration", set.iteration}, {"error", rf::error_measure_name(opt.measure)},
                     {"directions", dirs}, {"triangles", tris}, {"inserted", ins},
                     {"skipped", skip}, {"total_error", r.total_error}, {"total_norm2", r.total_norm2},
-                    {"plateau_count", r.plateau_count}, {"stop", r.stop.empty() ? rf::json(nullptr) : rf::json(r.stop)},
-                    {"pairs_computed", r.pairs_computed}, {"pairs_reused", r.pairs_reused},
-                    {"images_read", r.images_read}, {"images_from_cache", r.images_from_cache}};
+                    {"plateau_count", r.plateau_count}, {"stop", r.stop.empty() ? rf::json(nullptr) : rf::json(r.stop)}};
     errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     // all three or none: errors and inner products first, the next set (the make target) last
     std::vector<std::pair<std::string, std::string>> files{{errors_path, rf::manifest_text(errors_path, errors, "errors")}};
@@ -161,5 +161,13 @@ int main(int argc, char** argv) {
     next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     files.emplace_back(out, rf::manifest_text(out, next, "set"));
     rf::write_all(files);
+    // what the caches saved this run: a fact about the run, not the result, so not in errors.json (which must be
+    // the same whether the run was interrupted or not)
+    if (!stats_path.empty()) {
+      rf::json st{{"schema", rf::schema_id("refine-stats")}, {"pairs_computed", r.pairs_computed},
+                  {"pairs_reused", r.pairs_reused}, {"images_read", r.images_read},
+                  {"images_from_cache", r.images_from_cache}, {"directions", set.ids.size()}};
+      rf::write_manifest(stats_path, st, "refine-stats");
+    }
   });
 }
