@@ -120,10 +120,10 @@ same_images() {  # A B
   cp -r ../sim/rig ../sim/calibration.json ../sim/response.json .
   fixed-pattern -n 3 --seed 5 -o set.json
   # olad not running
-  run --separate-stderr capture set.json --dmx ola:1 --camera sim:board -o capture.json
+  run --separate-stderr capture set.json --dmx ola:1 --camera sim:board --plan plan.json -o capture.json
   [ "$status" -eq 1 ]
   assert_one_line_error capture ola:1 "olad is not running (nothing answers on localhost:9010): start it"
-  [ ! -e rig-state.json ] && [ ! -e capture.json ]
+  [ ! -e rig-state.json ] && [ ! -e capture.json ] && [ ! -e plan.json ]
   # a head that cannot reach a direction (below the horizon)
   jq '.directions += [{"id": 9, "theta_rad": 2.6, "phi_rad": 0.5, "kernel": "narrow"}]' set.json > low.json
   run --separate-stderr capture low.json --camera sim:board --plan plan.json -o low-capture.json

@@ -84,6 +84,9 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       std::fprintf(stderr, "%s: --exposures-ms: %g ms is not a multiple of 20 ms: 50 Hz mains flicker may show\n",
                    tool.c_str(), t * 1000);
 
+  // the DMX output first: a receiver that is not there stops the step before anything is written
+  DmxLink link(target, static_cast<uint8_t>(state.sequence), req.keep_alive_s);
+
   // the order: the plan kept beside the record (made now for the directions still without an image), then any other
   std::vector<int> order;
   std::map<int, std::string> plan_head;
@@ -109,7 +112,6 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   std::map<int, size_t> index;
   for (size_t i = 0; i < set.ids.size(); ++i) index[set.ids[i]] = i;
 
-  DmxLink link(target, static_cast<uint8_t>(state.sequence), req.keep_alive_s);
   bool first_aim = true;
   std::vector<int> clipped, extended;
   int merged = 0, taken = 0;
