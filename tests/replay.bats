@@ -184,3 +184,17 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   # the totals are the sums
   jq -e '((.per_direction | map(.sse) | add) - .total_sse | fabs) < 1e-9 * .total_sse' loo.json
 }
+
+@test "replay: requests answered from farther than the source's spacing are said in one line" {
+  fixed-pattern -n 40 -o f40.json
+  mkdir -p o40
+  run --separate-stderr replay "$LP" --set f40.json --out-dir o40 --record c40.json
+  [ "$status" -eq 0 ]
+  # the dome's median nearest-neighbour spacing, computed here from the .lp
+  spacing=$(tail -n +2 "$LP" | awk '{print $2, $3, $4}' | jq -R -s 'split("\n") | map(select(length > 0) | split(" ") | map(tonumber)) as $d
+    | [range($d | length) as $i | [range($d | length) as $j | select($i != $j) | ($d[$i][0] * $d[$j][0] + $d[$i][1] * $d[$j][1] + $d[$i][2] * $d[$j][2])] | max | acos * 57.29577951308232] | sort | .[length / 2 | floor]')
+  far=$(jq --argjson s "$spacing" '[.images[] | select(.angle_to_request_rad * 57.29577951308232 > $s)] | length' c40.json)
+  [ "$far" -gt 0 ]
+  [[ "$stderr" == "replay: $LP: $far of 40 requests are farther from the nearest recorded light than the source's spacing ("* ]]
+  [ "$(printf '%s\n' "$stderr" | grep -c .)" -eq 1 ]
+}

@@ -1,6 +1,8 @@
 // replay: the replay camera. Captures a set's directions from a dense data set (ours, or an RTI .lp capture):
 // each requested direction gets the image of the nearest recorded one, and the record says which was used.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.hpp"
@@ -57,6 +59,28 @@ int main(int argc, char** argv) {
                       {"angle_to_request_rad", rf::angle_between(src.dirs[k], set.dirs[i])}});
     }
     if (imgs.empty()) throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
+    // a request answered from farther than the source's own spacing (the median angle from a recorded direction to
+    // its nearest neighbour) gets an image of somewhere else: said in one line
+    if (src.dirs.size() > 1) {
+      std::vector<double> nn;
+      for (size_t a = 0; a < src.dirs.size(); ++a) {
+        double best = M_PI;
+        for (size_t b = 0; b < src.dirs.size(); ++b)
+          if (a != b) best = std::min(best, rf::angle_between(src.dirs[a], src.dirs[b]));
+        nn.push_back(best);
+      }
+      std::nth_element(nn.begin(), nn.begin() + nn.size() / 2, nn.end());
+      const double spacing = nn[nn.size() / 2];
+      int far = 0;
+      double worst = 0;
+      for (const auto& e : imgs)
+        if (e["angle_to_request_rad"].get<double>() > spacing) ++far, worst = std::max(worst, e["angle_to_request_rad"].get<double>());
+      if (far)
+        std::fprintf(stderr, "replay: %s: %d of %zu requests are farther from the nearest recorded light than the source's "
+                             "spacing (%.2f degrees), up to %.2f degrees: they were lit from elsewhere (the capture manifest says where; "
+                             "the field still places them at the requested directions)\n",
+                     source.c_str(), far, imgs.size(), spacing * 180 / M_PI, worst * 180 / M_PI);
+    }
     if (record.empty()) return;
     if (width == 0) {  // every image was there already: the size from one of them
       const rf::Image one = rf::read_exr(imgs[0]["file"].get<std::string>());
