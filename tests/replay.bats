@@ -70,7 +70,8 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   run --separate-stderr replay case/dirs.lp --set set.json --out-dir out --record c.json
   [ "$status" -eq 0 ] || { echo "$stderr"; return 1; }
   [ "$(ls out | wc -l)" -eq 3 ]
-  [ "$(printf '%s\n' "$stderr" | grep -c .)" -eq $(($# - 1)) ] || { echo "$stderr"; return 1; }
+  # (three requests on a two-light dome also get the line about requests farther than the spacing: not a note of the .lp)
+  [ "$(printf '%s\n' "$stderr" | grep -v 'requests are farther' | grep -c .)" -eq $(($# - 1)) ] || { echo "$stderr"; return 1; }
   for n in "${@:2}"; do [[ "$stderr" == *"replay: case/dirs.lp: $n"* ]] || { echo "no note '$n' in: $stderr"; return 1; }; done
 }
 
