@@ -48,25 +48,23 @@ LP="$ROOT/tests/data/rti/loewenkopf/dirs.lp"
   jq -e 'all(.images[]; .angle_to_request_rad < 1e-7)' c.json  # 9 digits in the .lp
 }
 
-lp_case() {  # content pattern [replay options]: refused with one line naming the .lp, nothing written
+lp_file() {  # content: case/dirs.lp with it, two real images beside it (one name with a space), 3 requests, out/
   mkdir -p case/jpg
   cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" case/jpg/a.jpg
   cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0005.jpg" "case/jpg/b c.jpg"
   printf "$1" > case/dirs.lp
   fixed-pattern -n 3 -o set.json
   rm -rf out && mkdir -p out
+}
+lp_case() {  # content pattern [replay options]: refused with one line naming the .lp, nothing written
+  lp_file "$1"
   run --separate-stderr replay case/dirs.lp --set set.json --out-dir out "${@:3}"
   [ "$status" -eq 1 ]
   assert_one_line_error replay case/dirs.lp "$2"
   [ -z "$(ls out)" ]
 }
 lp_note() {  # content note...: read, each note one line on stderr, the images written
-  mkdir -p case/jpg
-  cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" case/jpg/a.jpg
-  cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0005.jpg" "case/jpg/b c.jpg"
-  printf "$1" > case/dirs.lp
-  fixed-pattern -n 3 -o set.json
-  rm -rf out && mkdir -p out
+  lp_file "$1"
   run --separate-stderr replay case/dirs.lp --set set.json --out-dir out --record c.json
   [ "$status" -eq 0 ] || { echo "$stderr"; return 1; }
   [ "$(ls out | wc -l)" -eq 3 ]

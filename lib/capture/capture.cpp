@@ -150,10 +150,11 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
         first_aim = false;
         if (target.kind != DmxTarget::sim) wait_s(settle);
         if (req.dry_run) {
-          std::printf("%s: id %d: theta %.2f phi %.2f deg: %s pan %.2f tilt %.2f deg, iris %.0f%%%s, waited %.2f s (dry run: "
+          std::printf("%s: id %d: theta %.2f phi %.2f deg: %s pan %.2f tilt %.2f deg, iris %.0f%%%s, %s %.2f s (dry run: "
                       "no shutter)\n", tool.c_str(), id, theta_of(set.dirs[i]) * 180 / M_PI, phi_of(set.dirs[i]) * 180 / M_PI,
                       rig.heads[a.head].name.c_str(), state.heads[a.head].pan_deg, state.heads[a.head].tilt_deg,
-                      a.record["iris_percent"].get<double>(), a.record["frost"].get<bool>() ? ", frost" : "", settle);
+                      a.record["iris_percent"].get<double>(), a.record["frost"].get<bool>() ? ", frost" : "",
+                      target.kind == DmxTarget::sim ? "would wait" : "waited", settle);
           std::fflush(stdout);
           continue;
         }

@@ -104,4 +104,15 @@ double sum_squares(const Image& a) {
   return s;
 }
 
+Image predict(const Lambda& l, const std::vector<Image>& field) {
+  Image pred = field[0];
+  for (size_t k = 0; k < pred.rgb.size(); ++k) {
+    double v = 0;
+    for (int c = 0; c < 3; ++c)
+      if (l.v[c] >= 0) v += l.w[c] * field[l.v[c]].rgb[k];
+    pred.rgb[k] = static_cast<float>(v);
+  }
+  return pred;
+}
+
 }  // namespace rf

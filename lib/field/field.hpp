@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "image/exr.hpp"
+#include "light/interpolation.hpp"
 
 namespace rf {
 
@@ -32,6 +33,10 @@ struct Roi {
 };
 // Crop to roi, then average k x k boxes (a partial box at the edge is dropped), as the paper did before comparing.
 Image crop_and_box(const Image& img, const Roi& roi, int box, const std::string& path);
+
+// The field's image at a direction: its (at most three) images weighted by lambda (Eq. 9), indexed by vertex;
+// the size and attributes of field[0].
+Image predict(const Lambda& l, const std::vector<Image>& field);
 
 // Sum of squared differences over pixels and channels.
 double sse(const Image& a, const Image& b);

@@ -76,15 +76,7 @@ int main(int argc, char** argv) {
       rf::Progress progress(tool.name(), "directions", n, quiet);
 #pragma omp parallel for schedule(dynamic) num_threads(rf::thread_count())
       for (long i = 0; i < static_cast<long>(n); ++i) {
-        const rf::Lambda l = rf::leave_one_out_lambda(t, static_cast<int>(i), scheme);
-        rf::Image pred = field[i];
-        for (size_t k = 0; k < pred.rgb.size(); ++k) {
-          double v = 0;
-          for (int c = 0; c < 3; ++c)
-            if (l.v[c] >= 0) v += l.w[c] * field[l.v[c]].rgb[k];
-          pred.rgb[k] = static_cast<float>(v);
-        }
-        errs[i] = rf::sse(pred, field[i]);
+        errs[i] = rf::sse(rf::predict(rf::leave_one_out_lambda(t, static_cast<int>(i), scheme), field), field[i]);
         own[i] = rf::sum_squares(field[i]);
       }
       progress.update(n);
@@ -136,15 +128,7 @@ int main(int argc, char** argv) {
         jobs.push_back(std::async(std::launch::async, [&, r] {
           const std::string path = rf::image_path(ref_images, refs.ids[r]);
           const rf::Image ref = prep(path, &ref_like);
-          const rf::Lambda l = rf::lambda_at(loc, refs.dirs[r], scheme);
-          rf::Image pred = ref;
-          for (size_t i = 0; i < pred.rgb.size(); ++i) {
-            double v = 0;
-            for (int c = 0; c < 3; ++c)
-              if (l.v[c] >= 0) v += l.w[c] * field[l.v[c]].rgb[i];
-            pred.rgb[i] = static_cast<float>(v);
-          }
-          errs[r] = rf::sse(pred, ref);
+          errs[r] = rf::sse(rf::predict(rf::lambda_at(loc, refs.dirs[r], scheme), field), ref);
           ref_ss[r] = rf::sum_squares(ref);
         }));
       for (auto& j : jobs) j.get();
