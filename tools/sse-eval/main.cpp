@@ -62,91 +62,77 @@ int main(int argc, char** argv) {
       rf::write_manifest(out, doc, "eval");
       return;
     }
+    if (loo && (tri_path.empty() || !ref_set.empty()))
+      throw rf::UsageError("--loo", "needs TRI and no --reference: the field is its own reference");
+    if (!loo && (tri_path.empty() || ref_set.empty()))
+      throw rf::UsageError("", "give TRI and --reference (or --render and --against)");
+    if (!loo && ref_images.empty()) {
+      const auto slash = ref_set.find_last_of('/');
+      ref_images = (slash == std::string::npos ? std::string(".") : ref_set.substr(0, slash)) + "/images";
+    }
+    const rf::Triangulation t = rf::read_tri(tri_path);
+    const rf::Scheme scheme = rf::parse_scheme(scheme_s);
+    rf::DirectionSet refs;
+    if (!loo) refs = rf::read_set(ref_set);
+    if (!loo && refs.ids.empty()) throw rf::Error(ref_set, "directions", "is empty: no reference to measure the field against");
+    // The field, cropped and filtered, held in memory (each image read once); references are streamed. Every image,
+    // field or reference, must have the size and kernel of the field's first.
+    rf::Image like = rf::read_field_image(rf::image_path(images, t.ids[0]));
+    like.rgb.clear();
+    std::vector<rf::Image> field(t.ids.size());
+    for (size_t i = 0; i < t.ids.size(); ++i) field[i] = prep(rf::image_path(images, t.ids[i]), &like);
+    // what is measured: each reference direction, or (--loo) each of the field's own
+    const std::vector<int>& ids = loo ? t.ids : refs.ids;
+    const std::vector<rf::Vec3>& dirs = loo ? t.dirs : refs.dirs;
+    const size_t n = ids.size();
+    std::vector<double> errs(n), ref_ss(n);
+    rf::Progress progress(tool.name(), loo ? "directions" : "references", n, quiet);
     if (loo) {
-      if (tri_path.empty() || !ref_set.empty()) throw rf::UsageError("--loo", "needs TRI and no --reference: the field is its own reference");
-      const rf::Triangulation t = rf::read_tri(tri_path);
-      const rf::Scheme scheme = rf::parse_scheme(scheme_s);
-      // every image read once, cropped and filtered, held in memory
-      rf::Image like = rf::read_field_image(rf::image_path(images, t.ids[0]));
-      like.rgb.clear();
-      const size_t n = t.ids.size();
-      std::vector<rf::Image> field(n);
-      for (size_t i = 0; i < n; ++i) field[i] = prep(rf::image_path(images, t.ids[i]), &like);
-      std::vector<double> errs(n), own(n);
-      rf::Progress progress(tool.name(), "directions", n, quiet);
 #pragma omp parallel for schedule(dynamic) num_threads(rf::thread_count())
       for (long i = 0; i < static_cast<long>(n); ++i) {
         errs[i] = rf::sse(rf::predict(rf::leave_one_out_lambda(t, static_cast<int>(i), scheme), field), field[i]);
-        own[i] = rf::sum_squares(field[i]);
+        ref_ss[i] = rf::sum_squares(field[i]);
       }
       progress.update(n);
-      rf::json per = rf::json::array();
-      double total = 0, ss = 0, mx = 0;
-      for (size_t i = 0; i < n; ++i) {
-        per.push_back({{"id", t.ids[i]}, {"theta_rad", rf::theta_of(t.dirs[i])}, {"phi_rad", rf::phi_of(t.dirs[i])},
-                       {"sse", errs[i]}, {"relative_sse", own[i] > 0 ? rf::json(errs[i] / own[i]) : rf::json(nullptr)}});
-        total += errs[i], ss += own[i], mx = std::max(mx, errs[i]);
+    } else {
+      const rf::Locator loc(t);
+      rf::Image ref_like = like;
+      if (any_kernel) ref_like.attrs.erase("kernel");
+      const int threads = rf::thread_count();
+      rf::set_exr_threads(0);
+      for (size_t start = 0; start < n; start += threads) {
+        std::vector<std::future<void>> jobs;
+        for (size_t r = start; r < std::min(n, start + threads); ++r)
+          jobs.push_back(std::async(std::launch::async, [&, r] {
+            const std::string path = rf::image_path(ref_images, refs.ids[r]);
+            const rf::Image ref = prep(path, &ref_like);
+            errs[r] = rf::sse(rf::predict(rf::lambda_at(loc, refs.dirs[r], scheme), field), ref);
+            ref_ss[r] = rf::sum_squares(ref);
+          }));
+        for (auto& j : jobs) j.get();
+        progress.update(std::min(n, start + threads));
       }
-      doc["mode"] = "loo";
-      doc["triangulation"] = tri_path;
-      doc["scheme"] = scheme_s;
-      doc["per_direction"] = per;
-      doc["max_sse"] = mx;
-      doc["references"] = n;
+    }
+    rf::json per = rf::json::array();
+    double total = 0, ss = 0, mx = 0;
+    for (size_t r = 0; r < n; ++r) {
+      per.push_back({{"id", ids[r]}, {"theta_rad", rf::theta_of(dirs[r])}, {"phi_rad", rf::phi_of(dirs[r])}, {"sse", errs[r]}});
+      if (loo) per.back()["relative_sse"] = ref_ss[r] > 0 ? rf::json(errs[r] / ref_ss[r]) : rf::json(nullptr);
+      total += errs[r], ss += ref_ss[r], mx = std::max(mx, errs[r]);
+    }
+    doc["mode"] = loo ? "loo" : "field";
+    doc["triangulation"] = tri_path;
+    doc["scheme"] = scheme_s;
+    doc["per_direction"] = per;
+    doc["max_sse"] = mx;
+    doc["references"] = n;
+    if (loo) {
       finish(total, ss, static_cast<long>(field[0].width) * field[0].height);
       doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path});
       rf::write_manifest(out, doc, "eval");
       return;
     }
-    if (tri_path.empty() || ref_set.empty()) throw rf::UsageError("", "give TRI and --reference (or --render and --against)");
-    if (ref_images.empty()) {
-      const auto slash = ref_set.find_last_of('/');
-      ref_images = (slash == std::string::npos ? std::string(".") : ref_set.substr(0, slash)) + "/images";
-    }
-    const rf::Triangulation t = rf::read_tri(tri_path);
-    const rf::Locator loc(t);
-    const rf::Scheme scheme = rf::parse_scheme(scheme_s);
-    const rf::DirectionSet refs = rf::read_set(ref_set);
-    if (refs.ids.empty()) throw rf::Error(ref_set, "directions", "is empty: no reference to measure the field against");
-    // The field, cropped and filtered, held in memory; references are streamed. Every image, field or reference,
-    // must have the size and kernel of the field's first.
-    rf::Image like = rf::read_field_image(rf::image_path(images, t.ids[0]));
-    like.rgb.clear();
-    std::vector<rf::Image> field(t.ids.size());
-    for (size_t i = 0; i < t.ids.size(); ++i) field[i] = prep(rf::image_path(images, t.ids[i]), &like);
-    rf::Image ref_like = like;
-    if (any_kernel) ref_like.attrs.erase("kernel");
-    const rf::Image& first = field[0];
-    const size_t nref = refs.ids.size();
-    std::vector<double> errs(nref), ref_ss(nref);
-    const int threads = rf::thread_count();
-    rf::Progress progress(tool.name(), "references", nref, quiet);
-    rf::set_exr_threads(0);
-    for (size_t start = 0; start < nref; start += threads) {
-      std::vector<std::future<void>> jobs;
-      for (size_t r = start; r < std::min(nref, start + threads); ++r)
-        jobs.push_back(std::async(std::launch::async, [&, r] {
-          const std::string path = rf::image_path(ref_images, refs.ids[r]);
-          const rf::Image ref = prep(path, &ref_like);
-          errs[r] = rf::sse(rf::predict(rf::lambda_at(loc, refs.dirs[r], scheme), field), ref);
-          ref_ss[r] = rf::sum_squares(ref);
-        }));
-      for (auto& j : jobs) j.get();
-      progress.update(std::min(nref, start + threads));
-    }
-    rf::json per = rf::json::array();
-    double total = 0, ss = 0, mx = 0;
-    for (size_t r = 0; r < nref; ++r) {
-      per.push_back({{"id", refs.ids[r]}, {"theta_rad", rf::theta_of(refs.dirs[r])}, {"phi_rad", rf::phi_of(refs.dirs[r])},
-                     {"sse", errs[r]}});
-      total += errs[r], ss += ref_ss[r], mx = std::max(mx, errs[r]);
-    }
-    doc["mode"] = "field";
-    doc["triangulation"] = tri_path;
     doc["reference"] = ref_set;
-    doc["scheme"] = scheme_s;
-    doc["per_direction"] = per;
-    doc["max_sse"] = mx;
     // A reference image taken in one of the field's own directions is no held-out test of the interpolation.
     double closest = M_PI;
     for (const rf::Vec3& r : refs.dirs)
@@ -155,8 +141,7 @@ int main(int argc, char** argv) {
     if (closest < 1e-6)
       std::fprintf(stderr, "sse-eval: %s: a reference direction is one of the field's own: its error is not held out\n",
                    ref_set.c_str());
-    doc["references"] = nref;
-    finish(total, ss, static_cast<long>(first.width) * first.height);
+    finish(total, ss, static_cast<long>(field[0].width) * field[0].height);
     doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path, ref_set});
     rf::write_manifest(out, doc, "eval");
   });
