@@ -47,27 +47,17 @@ Shot expose_all(const Image& radiance, const ShotRequest& req) {
   return s;
 }
 
-Shot shoot_exec(const std::string& cmd, const ShotRequest& req) {
+Shot shoot_exec(const std::string& cmd, const ShotRequest& req) {  // a PNG per frame
   Shot s;
   s.lit_dir = req.dir;
   for (size_t k = 0; k < req.exposures_s.size(); ++k) {
     const std::string f = frame_path(req, k);
     const std::string tmp = f + ".exec.png";
     auto num = [](double v) { char b[40]; std::snprintf(b, sizeof b, "%.17g", v); return std::string(b); };
-    setenv("RF_THETA_RAD", num(theta_of(req.dir)).c_str(), 1);
-    setenv("RF_PHI_RAD", num(phi_of(req.dir)).c_str(), 1);
-    setenv("RF_KERNEL", req.kernel.c_str(), 1);
-    setenv("RF_EXPOSURE_S", num(req.exposures_s[k]).c_str(), 1);
-    setenv("RF_OUT", tmp.c_str(), 1);
-    setenv("RF_ID", std::to_string(req.id).c_str(), 1);
-    setenv("RF_FRAME", std::to_string(req.first_frame + k).c_str(), 1);
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0 || !file_exists(tmp)) {
-      std::remove(tmp.c_str());
-      throw Error(cmd, "", "the exec camera " + std::string(rc != 0 ? "failed (exit " + std::to_string(WEXITSTATUS(rc)) + ")"
-                                                                   : "wrote no frame at $RF_OUT") +
-                               " for the frame of " + exposure_label(req.exposures_s[k]) + " s");
-    }
+    run_exec_camera(cmd, {{"RF_THETA_RAD", num(theta_of(req.dir))}, {"RF_PHI_RAD", num(phi_of(req.dir))},
+                          {"RF_KERNEL", req.kernel}, {"RF_EXPOSURE_S", num(req.exposures_s[k])},
+                          {"RF_ID", std::to_string(req.id)}, {"RF_FRAME", std::to_string(req.first_frame + k)}},
+                    tmp, "for the frame of " + exposure_label(req.exposures_s[k]) + " s");
     const Image8 frame = read_png(tmp);  // it must be a PNG; then it becomes the frame (atomically)
     std::remove(tmp.c_str());
     write_png(f, frame);
@@ -99,6 +89,18 @@ LitHead lit_head(const Stage& stage, const std::string& rig_path, const std::str
 }
 
 }  // namespace
+
+void run_exec_camera(const std::string& cmd, const std::vector<std::pair<std::string, std::string>>& env,
+                     const std::string& out, const std::string& what) {
+  for (const auto& [name, value] : env) setenv(name.c_str(), value.c_str(), 1);
+  setenv("RF_OUT", out.c_str(), 1);
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0 || !file_exists(out)) {
+    std::remove(out.c_str());
+    throw Error(cmd, "", "the exec camera " + std::string(rc != 0 ? "failed (exit " + std::to_string(WEXITSTATUS(rc)) + ")"
+                                                                 : "wrote no frame at $RF_OUT") + " " + what);
+  }
+}
 
 Image fisheye_as_left(const std::string& rig_path, const std::string& state_path, int size) {
   const Stage stage = hidden_stage();

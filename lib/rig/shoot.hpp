@@ -8,6 +8,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rig/camera.hpp"
@@ -47,6 +48,11 @@ std::string exposure_label(double t_s);
 bool flicker_safe(double t_s);
 
 Shot shoot(const std::string& camera, const ShotRequest& req);
+
+// An exec camera's one picture: CMD runs with `env` and RF_OUT = `out` in its environment; a non-zero exit, or no
+// file at `out` ("wrote no frame"), is an error naming CMD and `what` ("for the frame of 1/50 s"), with nothing left at `out`.
+void run_exec_camera(const std::string& cmd, const std::vector<std::pair<std::string, std::string>>& env,
+                     const std::string& out, const std::string& what);
 
 // The virtual rig's fish-eye calibration camera (section 5.2) photographing the tent as the DMX side left it: the
 // head that is on, at the pan and tilt its channels say, through the hidden geometry.

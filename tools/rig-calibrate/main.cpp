@@ -5,7 +5,6 @@
 //   aim    a direction -> the preferred head, its pan and tilt, and the brightness factor (a check)
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <thread>
 #include <filesystem>
 
@@ -86,18 +85,12 @@ int main(int argc, char** argv) {
               if (camera == "sim") {
                 rf::write_exr(file, rf::fisheye_as_left(rig_path, state_path, size), rf::PixelFormat::half);
               } else {
-                setenv("RF_HEAD", rig.heads[h].name.c_str(), 1);
-                setenv("RF_PAN_DEG", std::to_string(state.heads[h].pan_deg).c_str(), 1);
-                setenv("RF_TILT_DEG", std::to_string(state.heads[h].tilt_deg).c_str(), 1);
-                setenv("RF_SIZE", std::to_string(size).c_str(), 1);
                 const std::string tmp = file + ".exec.exr";
-                setenv("RF_OUT", tmp.c_str(), 1);
-                const int rc = std::system(camera.substr(5).c_str());
-                if (rc != 0 || !rf::file_exists(tmp)) {
-                  std::remove(tmp.c_str());
-                  throw rf::Error(camera.substr(5), "", "the exec camera " + std::string(rc != 0 ? "failed" : "wrote no photograph at $RF_OUT") +
-                                                            " for " + rig.heads[h].name + " at pan " + std::to_string(p) + ", tilt " + std::to_string(t));
-                }
+                rf::run_exec_camera(camera.substr(5), {{"RF_HEAD", rig.heads[h].name},
+                                                       {"RF_PAN_DEG", std::to_string(state.heads[h].pan_deg)},
+                                                       {"RF_TILT_DEG", std::to_string(state.heads[h].tilt_deg)},
+                                                       {"RF_SIZE", std::to_string(size)}},
+                                    tmp, "for " + rig.heads[h].name + " at pan " + std::to_string(p) + ", tilt " + std::to_string(t));
                 rf::Image img = rf::read_exr(tmp);
                 std::remove(tmp.c_str());
                 if (img.width != size || img.height != size)
