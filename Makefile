@@ -123,6 +123,7 @@ bench-run: all build/bench-geometry build/bench-exr-read build/png-diff build/be
 	tests/bench/bench-hdr.sh
 	tests/bench/bench-rig.sh
 	tests/bench/bench-loo.sh
+	tests/bench/bench-replay.sh
 
 # the parts alone
 bench-geometry: deps
@@ -142,6 +143,9 @@ bench-rig: deps
 bench-loo: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory all && tests/bench/bench-loo.sh
+bench-replay: deps
+	scripts/install-deps bench
+	$(MAKE) --no-print-directory all && tests/bench/bench-replay.sh
 bench-viewer: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory all build/png-diff && tests/bench/bench-viewer.sh
@@ -169,5 +173,5 @@ view: deps
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo demo report view clean
+.PHONY: all deps test test-run sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

@@ -42,7 +42,7 @@ FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
 PIPELINE := adaptive
 SESSION_VARS := N0 M ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
-  REF_N REF_SEED
+  REF_N REF_SEED REF_FRACTION
 FIRST_SET = $(SESSION)/iter/000/set.json
 FIELD_TRI = $(FINAL_TRI)
 FIELD_CAPTURE = $(FINAL_CAPTURE)
@@ -52,7 +52,7 @@ include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
 SIDE_OUTPUTS := $(foreach j,$(wordlist 1,$(ITERATIONS),$(CUR)),$(SESSION)/iter/$(j)/errors.json $(SESSION)/iter/$(j)/inner.json)
 all: $(RENDER) $(EVAL) $(SIDE_OUTPUTS)
 
-$(SESSION)/iter/000/set.json: | $(SESSION_JSON)
+$(FIRST_PATTERN): | $(SESSION_JSON)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/fixed-pattern -n $(N0) --seed $(SEED) --kernel $(KERNEL) -o $(call in_session,$@)
 
@@ -66,10 +66,10 @@ $(SESSION)/iter/$(2)/capture.json: $(SESSION)/iter/$(2)/set.json $(CAPTURE_NEEDS
 $(SESSION)/iter/$(2)/tri.json: $(SESSION)/iter/$(2)/set.json
 	$$(step) $(BIN)/triangulate iter/$(2)/set.json -o iter/$(2)/tri.json
 
-$(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json
+$(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json $(POOL)
 	@mkdir -p $(SESSION)/iter/$(4) $(SESSION)/cache/stats
 	$(RF_ROOT)/pipelines/step $(SESSION) iter/$(4)/set.json $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
-	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) --scheme $(SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
+	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) $(POOL_FLAG) --scheme $(SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(3)/inner.json \
 	  --errors iter/$(2)/errors.json --inner iter/$(2)/inner.json -o iter/$(4)/set.json --stats cache/stats/$(2).json
 endef
@@ -86,7 +86,7 @@ $(FINAL_TRI): $(FINAL_SET)
 
 summary: all
 	@jq -r '"adaptive   \(.directions | length) directions after \(.iteration) iterations from \([.directions[] | select(.iteration == 0)] | length)" + (if .stopped then ", stopped: \(.stopped)" else "" end)' $(FINAL_SET)
-	@jq -r '"error      against \(.references) reference directions: total SSE \(.total_sse * 1000 | round / 1000), relative \(.relative_sse * 1e5 | round / 1e5)"' $(EVAL)
+	@jq -r '"error      $(EVAL_WHAT): total SSE \(.total_sse * 1000 | round / 1000), relative \(.relative_sse * 1e5 | round / 1e5)"' $(EVAL)
 	@echo "files      $(FINAL_SET) (and iter/*/errors.json: the choices of every iteration)"
 	@echo "           $(RENDER)"
 	@echo "           $(EVAL)"

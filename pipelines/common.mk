@@ -70,8 +70,26 @@ rig_capture = $(BIN)/capture $(1) --images $(2) --shots $(if $(filter images,$(2
   --min-exposure-ms $(MIN_EXPOSURE_MS) --width $(WIDTH) --height $(HEIGHT)
 capture = $(call rig_capture,$(1),$(2)) --plan $(patsubst %capture.json,%plan.json,$(3)) -o $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
+else ifneq ($(filter replay:%,$(CAMERA)),)
+# replay: the source is split once into a pool the field is captured from and a held-out reference (REF_FRACTION
+# of it; 0: none, the field is evaluated leave-one-out). The first set is moved onto pool directions (replay snap),
+# refine-next chooses among the unused ones, so every image is filed under the direction it was lit from, and no
+# source image is used twice or both in the field and in the reference.
+REPLAY_SOURCE := $(abspath $(patsubst replay:%,%,$(CAMERA)))
+REF_FRACTION ?= 0.5
+POOL := $(SESSION)/source/pool.json
+POOL_FLAG := --pool source/pool.json
+capture = flock rig.lock $(BIN)/replay $(REPLAY_SOURCE) --set $(1) --out-dir $(2) --record $(3)
 else
-capture = flock rig.lock $(BIN)/replay $(abspath $(patsubst replay:%,%,$(CAMERA))) --set $(1) --out-dir $(2) --record $(3)
+$(error CAMERA=$(CAMERA): expected sim, hdr-sim, rig, rig-sim or replay:PATH)
+endif
+# The first set as the pipeline's pattern writes it; with a replay source, moved onto the pool by replay snap.
+ifdef REPLAY_SOURCE
+FIRST_PATTERN = $(dir $(FIRST_SET))request.json
+$(FIRST_SET): $(FIRST_PATTERN) $(POOL)
+	$(step) $(BIN)/replay snap $(REPLAY_SOURCE) --set $(call in_session,$<) --pool source/pool.json -o $(call in_session,$@)
+else
+FIRST_PATTERN = $(FIRST_SET)
 endif
 
 ENV := $(SESSION)/maps/$(LIGHT).exr
@@ -95,19 +113,37 @@ $(RENDER): $(WEIGHTS) $(FIELD_CAPTURE)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/relight $(call in_session,$<) --images images -q -o $(call in_session,$@)
 
-# The dense reference: REF_N directions captured with the same scene, kernel and camera.
+# The dense reference: REF_N directions captured with the same scene, kernel and camera; with a replay source, the
+# part of it held out (REF_FRACTION, drawn with REF_SEED), the rest the pool.
+ifdef REPLAY_SOURCE
+$(POOL) $(REF_SET) &: | $(SESSION_JSON)
+	@mkdir -p $(SESSION)/source $(SESSION)/ref
+	$(step) $(BIN)/replay split $(REPLAY_SOURCE) --ref-fraction $(REF_FRACTION) --seed $(REF_SEED) --pool source/pool.json \
+	  -o ref/set.json
+else
 $(REF_SET):
 	@mkdir -p $(@D)
 	$(step) $(BIN)/fixed-pattern -n $(REF_N) --seed $(REF_SEED) --kernel $(KERNEL) -o $(call in_session,$@)
+endif
 
 $(REF_CAPTURE): $(REF_SET) $(CAPTURE_NEEDS)
 	@mkdir -p $(SESSION)/ref/images
 	$(step) $(call capture,$(call in_session,$<),ref/images,$(call in_session,$@))
 
+ifeq ($(if $(REPLAY_SOURCE),$(REF_FRACTION)),0)
+# nothing held out: each of the field's images against its prediction from the others
+# EVAL_WHAT: what the summary's error line says the error is against (a jq string fragment)
+$(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE)
+	@mkdir -p $(@D)
+	$(step) $(BIN)/sse-eval $(call in_session,$<) --images images --loo --box $(BOX) --scheme $(SCHEME) -o $(call in_session,$@)
+EVAL_WHAT = leave-one-out over the \(.references) images of the field (REF_FRACTION=0: nothing held out)
+else
 $(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/sse-eval $(call in_session,$<) --images images --reference $(call in_session,$(REF_SET)) \
 	  --reference-images ref/images --box $(BOX) --scheme $(SCHEME) -o $(call in_session,$@)
+EVAL_WHAT = against \(.references) reference directions$(if $(REPLAY_SOURCE), held out of the source (REF_FRACTION=$(REF_FRACTION); none in the field))
+endif
 
 # hdr-sim: the camera's response, recovered once from CAL_N brackets of even directions (section 5.1)
 $(SESSION)/calibration/set.json:

@@ -11,7 +11,7 @@ SET := $(SESSION)/iter/000/set.json
 TRI := $(SESSION)/iter/000/tri.json
 CAPTURE := $(SESSION)/iter/000/capture.json
 PIPELINE := fixed
-SESSION_VARS := N SEED MODE SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME REF_N REF_SEED
+SESSION_VARS := N SEED MODE SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME REF_N REF_SEED REF_FRACTION
 FIRST_SET = $(SET)
 FIELD_TRI = $(TRI)
 FIELD_CAPTURE = $(CAPTURE)
@@ -19,7 +19,7 @@ include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
 
 all: $(RENDER) $(EVAL)
 
-$(SET): | $(SESSION_JSON)
+$(FIRST_PATTERN): | $(SESSION_JSON)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/fixed-pattern -n $(N) --seed $(SEED) --mode $(MODE) --kernel $(KERNEL) -o $(call in_session,$@)
 
@@ -35,7 +35,8 @@ summary: all
 	@jq -r '"capture    \(.images | length) images of \(.camera) with the \(.kernel) kernel, \(.width)x\(.height)"' $(CAPTURE)
 	@jq -r '.stats | "triangles  \(.triangles) triangles, \(.boundary) boundary directions, covering \(.covered_sr * 10000 | round / 10000) of 6.2832 sr, largest circumradius \(.max_circumradius_rad * 57.29577951308232 * 100 | round / 100)°"' $(TRI)
 	@jq -r '"weights    \(.light.file | split("/") | last) (\(.light.width)x\(.light.height) \(.light.projection), \(.scheme)): sum of k = \(.totals.sum_k | map(. * 10000 | round / 10000)), light from below the horizon dropped: \(.totals.dropped_fraction | map(. * 1000 | round / 10) | tostring)%"' $(WEIGHTS)
-	@jq -r '"error      against \(.references) reference directions: total SSE \(.total_sse * 1000 | round / 1000), relative \(.relative_sse * 1e5 | round / 1e5), worst direction \(.max_sse * 1000 | round / 1000)"' $(EVAL)
+	@if [ -n "$(REPLAY_SOURCE)" ]; then jq -r '"replay     the pattern moved onto \(.directions | length) directions of the source (each used once): up to \([.directions[].requested_angle_rad] | max * 57.29577951308232 * 100 | round / 100)°, median \([.directions[].requested_angle_rad] | sort | .[length / 2 | floor] * 57.29577951308232 * 100 | round / 100)°"' $(SET); fi
+	@jq -r '"error      $(EVAL_WHAT): total SSE \(.total_sse * 1000 | round / 1000), relative \(.relative_sse * 1e5 | round / 1e5), worst direction \(.max_sse * 1000 | round / 1000)"' $(EVAL)
 	@echo "files      $(SET)"
 	@echo "           $(CAPTURE) (images in $(SESSION)/images/)"
 	@echo "           $(TRI)"

@@ -180,3 +180,38 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   done
   [ -s d/report/index.html ]
 }
+
+@test "adaptive.mk and fixed.mk on a replay source: filed where lit, each source image once, the reference held out" {
+  mkdir -p dense/images
+  fixed-pattern -n 500 --seed 11 -o dense/set.json
+  rig-render --scene board --set dense/set.json --out-dir dense/images --width 12 --height 12
+  run --separate-stderr adaptive SESSION=a CAMERA=replay:dense REF_FRACTION=0.3 N0=32 ITERATIONS=4 M=8 TOLERANCE=0 summary
+  [ "$status" -eq 0 ] || { echo "$stderr"; return 1; }
+  [[ "$output" == *"error      against 150 reference directions held out of the source (REF_FRACTION=0.3; none in the field)"* ]]
+  # every image is where the set says it was lit: the final capture moved no request, and its directions are the set's
+  jq -n -e --slurpfile c a/iter/004/capture.json --slurpfile s a/iter/004/set.json --slurpfile t a/iter/004/tri.json '
+    ($s[0].directions | length) == 64 and all($c[0].images[]; .angle_to_request_rad < 1e-12)
+    and ([$c[0].images[] | [.id, .source_id]] == [$s[0].directions[] | [.id, .source_id]])
+    and all(range(64) as $i | $t[0].vertices[$i].dir[2] - ($s[0].directions[$i].theta_rad | cos) | fabs; . < 1e-12)'
+  # each source image once; none of the field's in the reference; the reference the whole held-out part
+  jq -n -e --slurpfile s a/iter/004/set.json --slurpfile r a/ref/set.json --slurpfile p a/source/pool.json '
+    [$s[0].directions[].source_id] as $f | [$r[0].directions[].source_id] as $ref
+    | ($f | unique | length) == 64 and ($f - $ref | length) == 64 and ($ref | length) == 150
+    and ($f - [$p[0].directions[].source_id] | length) == 0'
+  # the held-out error, recomputed: sse-eval of the final field against the reference taken straight from the source
+  jq '.directions |= map(.id = .source_id)' a/ref/set.json > refdirect.json
+  sse-eval a/iter/004/tri.json --images a/images --reference refdirect.json --reference-images dense/images -o direct.json
+  close "$(jq .total_sse direct.json)" "$(jq .total_sse a/eval/ref.json)" 1e-12
+  # killed after the first iteration's capture and resumed: byte-identical
+  rm -rf a2 && cp -r a a2 && rm -rf a2/iter/00[2-4] a2/eval a2/renders a2/light
+  for id in $(jq '.directions[] | select(.iteration >= 2) | .id' a/iter/004/set.json); do rm a2/images/$id.exr; done
+  adaptive SESSION=a2 CAMERA=replay:dense REF_FRACTION=0.3 N0=32 ITERATIONS=4 M=8 TOLERANCE=0 >/dev/null 2>&1
+  diff -r --exclude=rig.lock --exclude=log --exclude=cache a a2
+  # fixed.mk with nothing held out: the error is leave-one-out, and the summary says so
+  run --separate-stderr make --no-print-directory -f "$ROOT/pipelines/fixed.mk" SESSION=f N=40 WIDTH=20 HEIGHT=20 CAMERA=replay:dense REF_FRACTION=0 summary
+  [ "$status" -eq 0 ] || { echo "$stderr"; return 1; }
+  [[ "$output" == *"replay     the pattern moved onto 40 directions of the source (each used once): up to "* ]]
+  [[ "$output" == *"error      leave-one-out over the 40 images of the field (REF_FRACTION=0: nothing held out)"* ]]
+  jq -e '.mode == "loo" and .references == 40' f/eval/ref.json
+  [ "$(jq '.directions | length' f/source/pool.json)" -eq 500 ] && [ "$(jq '.directions | length' f/ref/set.json)" -eq 0 ]
+}

@@ -133,3 +133,51 @@ setup() {
   assert_one_line_error refine-next images/5.exr "no such file"
   [ ! -e n.json ]
 }
+
+@test "refine-next --pool: each new direction is the unused source direction nearest the circumcentre, inside the circumcircle" {
+  mkdir -p dense/images
+  fixed-pattern -n 400 --seed 9 -o dense/set.json
+  rig-render --scene bottle --set dense/set.json --out-dir dense/images --width 12 --height 12
+  replay split dense --ref-fraction 0.25 --seed 1 --pool pool.json -o ref.json
+  fixed-pattern -n 40 --seed 2 -o req.json
+  replay snap dense --set req.json --pool pool.json -o s.json
+  replay dense --set s.json --out-dir img --record c.json
+  triangulate s.json -o t.json
+  refine-next s.json --tri t.json --images img -m 12 --pool pool.json -o n.json --errors e.json
+  [ "$(jq '.inserted | length' e.json)" -eq 12 ]
+  # every new direction is a pool direction (its source_id and its angles), not used by the set, none twice, none in
+  # the reference; inside its triangle's circumcircle
+  jq -n -e --slurpfile e e.json --slurpfile p pool.json --slurpfile s s.json --slurpfile r ref.json '
+    ($p[0].directions | map({(.source_id | tostring): .}) | add) as $pool
+    | [$s[0].directions[].source_id] as $used | [$r[0].directions[].source_id] as $ref
+    | [$e[0].inserted[].source_id] as $new
+    | ($new | unique | length) == 12
+    and all($e[0].inserted[]; . as $x | $pool[$x.source_id | tostring] as $d
+        | ($d.theta_rad - $x.theta_rad | fabs) < 1e-12 and ($d.phi_rad - $x.phi_rad | fabs) < 1e-12
+        and ($used | index([$x.source_id]) | not) and ($ref | index([$x.source_id]) | not)
+        and $x.circumcentre_angle_rad < $x.circumradius_rad)'
+  # the first choice, by brute force: of the unused pool directions, the nearest to its triangle's circumcentre
+  tri=$(jq -c '.inserted[0].triangle' e.json)
+  cc=$(jq -c --argjson t "$tri" '.triangles[] | select(.ids == $t) | .circumcentre' t.json)
+  jq -n -e --argjson c "$cc" --slurpfile p pool.json --slurpfile s s.json --slurpfile e e.json '
+    def v: [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)];
+    [$s[0].directions[].source_id] as $used
+    | [$p[0].directions[] | select(.source_id as $i | $used | index([$i]) | not)]
+    | max_by(v as $a | $a[0] * $c[0] + $a[1] * $c[1] + $a[2] * $c[2]) | .source_id == $e[0].inserted[0].source_id'
+  # the next set keeps each direction's source, so the camera answers it with that image and no other
+  jq -e '[.directions[] | select(.iteration == 1) | .source_id] | length == 12' n.json
+  run --separate-stderr replay dense --set n.json --out-dir img --record c1.json
+  [ "$status" -eq 0 ] && [ -z "$stderr" ]
+  jq -e 'all(.images[]; .angle_to_request_rad < 1e-12)' c1.json
+  # a pool with nothing left: no triangle can be refined from it
+  jq '.directions = []' pool.json > empty.json
+  refine-next s.json --tri t.json --images img -m 12 --pool empty.json -o n2.json --errors e2.json
+  jq -e '.stopped | startswith("no triangle left to refine from this source")' n2.json
+  jq -e 'all(.skipped[]; .reason == "no unused source direction inside its circumcircle" or .reason == "circumradius below the minimum" or .reason == "error below the tolerance")' e2.json
+  # a pool without source ids is refused
+  jq 'del(.directions[3].source_id)' pool.json > bad.json
+  run --separate-stderr refine-next s.json --tri t.json --images img --pool bad.json -o n3.json --errors e3.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error refine-next bad.json "directions[3].source_id: is missing"
+  [ ! -e n3.json ]
+}

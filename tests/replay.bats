@@ -12,20 +12,98 @@ LP="$ROOT/tests/data/rti/loewenkopf/dirs.lp"
   [ "$status" -eq 0 ]
 }
 
-@test "replay: answers from an RTI capture with the nearest light, and records it" {
+# The greedy answer, computed here with jq from the .lp: each request in the set's order takes the nearest light no
+# earlier request took. Prints the source index of each request.
+greedy_lp() {  # set.json
+  tail -n +2 "$LP" | jq -R -s --slurpfile set "$1" '
+    split("\n") | map(select(length > 0) | split(" ") | map(select(length > 0)) | .[1:] | map(tonumber)) as $d
+    | reduce ($set[0].directions[] | [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)]) as $r
+        ([]; . as $used | . + [[range($d | length) | select(. as $i | $used | index([$i]) | not)]
+                                | max_by(. as $i | $d[$i][0] * $r[0] + $d[$i][1] * $r[1] + $d[$i][2] * $r[2])])
+    | .[]'
+}
+
+@test "replay: answers from an RTI capture with the nearest light not used yet, and records it" {
   fixed-pattern -n 20 -o set.json
-  mkdir images
-  replay "$LP" --set set.json --out-dir images --record capture.json
+  replay "$LP" --set set.json --out-dir images --record capture.json  # the folder is made
   [ "$(ls images | wc -l)" -eq 20 ]
   jq -e '.kernel == "rti" and .width == 64 and .height == 43' capture.json
-  # independent check of "nearest" for one request: brute force over the .lp with jq
-  t=$(jq '.directions[4].theta_rad' set.json); p=$(jq '.directions[4].phi_rad' set.json)
-  best=$(tail -n +2 "$LP" | jq -R -s --argjson t "$t" --argjson p "$p" '
-    split("\n") | map(select(length > 0) | split(" ") | map(select(length > 0))) | to_entries
-    | map({i: .key, c: ((.value[1] | tonumber) * ($t | sin) * ($p | cos) + (.value[2] | tonumber) * ($t | sin) * ($p | sin)
-                        + (.value[3] | tonumber) * ($t | cos))}) | max_by(.c) | .i')
-  [ "$(jq '.images[4].source_id' capture.json)" -eq "$best" ]
-  jq -e 'all(.images[]; .angle_to_request_rad < 0.5)' capture.json
+  # independent check of the answer: the greedy choice, by brute force over the .lp with jq
+  [ "$(jq '.images[].source_id' capture.json)" = "$(greedy_lp set.json)" ]
+  [ "$(jq '[.images[].source_id] | unique | length' capture.json)" -eq 20 ]  # each light once
+  # each image filed under the direction lit: the capture manifest and the image's own attributes say it
+  jq -e 'all(.images[]; .angle_to_request_rad < 0.6)' capture.json
+}
+
+@test "replay split: a held-out reference and a pool, disjoint, the whole source, the same for the same seed" {
+  replay split "$LP" --ref-fraction 0.25 --seed 3 --pool pool.json -o ref.json
+  [ "$(jq '.directions | length' ref.json)" -eq 15 ]   # round(0.25 * 60)
+  [ "$(jq '.directions | length' pool.json)" -eq 45 ]
+  jq -n -e --slurpfile a pool.json --slurpfile b ref.json '
+    ([$a[0].directions[].source_id] + [$b[0].directions[].source_id] | sort) == [range(60)]'
+  replay split "$LP" --ref-fraction 0.25 --seed 3 --pool pool2.json -o ref2.json
+  cmp <(jq .directions ref.json) <(jq .directions ref2.json)
+  replay split "$LP" --ref-fraction 0.25 --seed 4 --pool pool3.json -o ref3.json
+  ! cmp -s <(jq .directions ref.json) <(jq .directions ref3.json)
+  # the reference answers at its own directions, exactly
+  replay "$LP" --set ref.json --out-dir refimg --record refcap.json
+  jq -e 'all(.images[]; .angle_to_request_rad < 1e-12)' refcap.json
+  run --separate-stderr replay split "$LP" --ref-fraction 0.96 --pool p.json -o r.json
+  [ "$status" -eq 2 ]
+}
+
+@test "replay snap: each request moves onto the nearest pool direction not used yet; the request is kept beside it" {
+  replay split "$LP" --ref-fraction 0.5 --seed 1 --pool pool.json -o ref.json
+  fixed-pattern -n 12 --seed 2 -o req.json
+  replay snap "$LP" --set req.json --pool pool.json -o set.json
+  # every direction is a pool direction, none twice, none in the reference
+  jq -n -e --slurpfile s set.json --slurpfile p pool.json --slurpfile r ref.json '
+    [$s[0].directions[].source_id] as $ids | ($ids | unique | length) == 12
+    and all($ids[]; . as $i | [$p[0].directions[].source_id] | index([$i]))
+    and all($ids[]; . as $i | [$r[0].directions[].source_id] | index([$i]) | not)'
+  # the requests kept beside, and the angle between them and the direction lit, recomputed here
+  jq -n -e --slurpfile s set.json --slurpfile q req.json '
+    def v: [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)];
+    [range(12) as $i | $s[0].directions[$i] as $d | $q[0].directions[$i] as $r
+     | ($r.theta_rad - $d.requested_theta_rad | fabs) < 1e-12 and
+       ((($d | v) as $a | ($r | v) as $b | $a[0] * $b[0] + $a[1] * $b[1] + $a[2] * $b[2] | acos) - $d.requested_angle_rad | fabs) < 1e-6]
+    | all'
+  # the first request takes the nearest pool direction of all (brute force)
+  jq -n -e --slurpfile s set.json --slurpfile q req.json --slurpfile p pool.json '
+    def v: [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)];
+    ($q[0].directions[0] | v) as $r
+    | ($p[0].directions | max_by(v as $a | $a[0] * $r[0] + $a[1] * $r[1] + $a[2] * $r[2]) | .source_id) == $s[0].directions[0].source_id'
+  # captured, each image is where the set says: no request moves
+  run --separate-stderr replay "$LP" --set set.json --out-dir images --record capture.json
+  [ "$status" -eq 0 ] && [ -z "$stderr" ]
+  jq -n -e --slurpfile c capture.json --slurpfile s set.json '
+    [$c[0].images[].source_id] == [$s[0].directions[].source_id] and all($c[0].images[]; .angle_to_request_rad < 1e-12)'
+}
+
+@test "replay: a set that names its source images gets them; one named twice, or another source's, is refused" {
+  replay split "$LP" --ref-fraction 0.5 --seed 1 --pool pool.json -o ref.json
+  fixed-pattern -n 4 --seed 2 -o req.json
+  replay snap "$LP" --set req.json --pool pool.json -o set.json
+  jq '.directions[1].source_id = .directions[0].source_id | .directions[1].theta_rad = .directions[0].theta_rad
+      | .directions[1].phi_rad = .directions[0].phi_rad' set.json > twice.json
+  run --separate-stderr replay "$LP" --set twice.json --out-dir o1
+  [ "$status" -eq 1 ]
+  assert_one_line_error replay twice.json "directions[1].source_id: is $(jq '.directions[0].source_id' set.json), as for id 0: a source image answers one direction of a field"
+  [ ! -e o1/0.exr ]
+  jq '.directions[2].source_id = 999' set.json > other.json
+  run --separate-stderr replay "$LP" --set other.json --out-dir o2
+  [ "$status" -eq 1 ]
+  assert_one_line_error replay other.json "directions[2].source_id: is 999, which $ROOT/tests/data/rti/loewenkopf does not hold: the set was made for another source"
+  jq '.directions[3].theta_rad += 0.1' set.json > moved.json
+  run --separate-stderr replay "$LP" --set moved.json --out-dir o3
+  [ "$status" -eq 1 ]
+  assert_one_line_error replay moved.json "degrees from this one: the set was made for another source"
+  # more requests than the pool holds
+  fixed-pattern -n 31 -o many.json
+  run --separate-stderr replay snap "$LP" --set many.json --pool pool.json -o s.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error replay many.json "asks for 31 directions; the source has 30 of its 60 to answer from (the rest held out), each used once: ask for fewer or hold less out (REF_FRACTION)"
+  [ ! -e s.json ]
 }
 
 @test "replay: answers from one of our dense sets exactly at its own directions" {
@@ -48,12 +126,13 @@ LP="$ROOT/tests/data/rti/loewenkopf/dirs.lp"
   jq -e 'all(.images[]; .angle_to_request_rad < 1e-7)' c.json  # 9 digits in the .lp
 }
 
-lp_file() {  # content: case/dirs.lp with it, two real images beside it (one name with a space), 3 requests, out/
+one_request() { jq -n '{schema: "rf/set/1", convention: "rf-zup", iteration: 0, directions: [{id: 0, theta_rad: 1.5, phi_rad: 0}]}' > set.json; }
+lp_file() {  # content: case/dirs.lp with it, two real images beside it (one name with a space), 1 request, out/
   mkdir -p case/jpg
   cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" case/jpg/a.jpg
   cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0005.jpg" "case/jpg/b c.jpg"
   printf "$1" > case/dirs.lp
-  fixed-pattern -n 3 -o set.json
+  one_request
   rm -rf out && mkdir -p out
 }
 lp_case() {  # content pattern [replay options]: refused with one line naming the .lp, nothing written
@@ -67,9 +146,9 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   lp_file "$1"
   run --separate-stderr replay case/dirs.lp --set set.json --out-dir out --record c.json
   [ "$status" -eq 0 ] || { echo "$stderr"; return 1; }
-  [ "$(ls out | wc -l)" -eq 3 ]
-  # (three requests on a two-light dome also get the line about requests farther than the spacing: not a note of the .lp)
-  [ "$(printf '%s\n' "$stderr" | grep -v 'requests are farther' | grep -c .)" -eq $(($# - 1)) ] || { echo "$stderr"; return 1; }
+  [ "$(ls out | wc -l)" -eq 1 ]
+  # (the request is also lit from another direction, said in a line that is not a note of the .lp)
+  [ "$(printf '%s\n' "$stderr" | grep -v 'requests were lit from another direction' | grep -c .)" -eq $(($# - 1)) ] || { echo "$stderr"; return 1; }
   for n in "${@:2}"; do [[ "$stderr" == *"replay: case/dirs.lp: $n"* ]] || { echo "no note '$n' in: $stderr"; return 1; }; done
 }
 
@@ -138,9 +217,9 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   mkdir -p ok/jpg out
   cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" ok/jpg/a.jpg
   printf '\n1  \r\n\njpg/a.jpg 0.6 0 0.8   \r\n\n' > ok/dirs.lp
-  fixed-pattern -n 3 -o set.json
+  one_request
   replay ok/dirs.lp --set set.json --out-dir out
-  [ "$(ls out | wc -l)" -eq 3 ]
+  [ "$(ls out | wc -l)" -eq 1 ]
 }
 
 @test "lp-import: an RTI capture becomes a dense set that replay, triangulate and sse-eval read" {
@@ -184,16 +263,19 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   jq -e '((.per_direction | map(.sse) | add) - .total_sse | fabs) < 1e-9 * .total_sse' loo.json
 }
 
-@test "replay: requests answered from farther than the source's spacing are said in one line" {
+@test "replay: requests answered from another direction are said in one line, with those farther than the source's spacing" {
   fixed-pattern -n 40 -o f40.json
-  mkdir -p o40
   run --separate-stderr replay "$LP" --set f40.json --out-dir o40 --record c40.json
   [ "$status" -eq 0 ]
   # the dome's median nearest-neighbour spacing, computed here from the .lp
   spacing=$(tail -n +2 "$LP" | awk '{print $2, $3, $4}' | jq -R -s 'split("\n") | map(select(length > 0) | split(" ") | map(tonumber)) as $d
     | [range($d | length) as $i | [range($d | length) as $j | select($i != $j) | ($d[$i][0] * $d[$j][0] + $d[$i][1] * $d[$j][1] + $d[$i][2] * $d[$j][2])] | max | acos * 57.29577951308232] | sort | .[length / 2 | floor]')
   far=$(jq --argjson s "$spacing" '[.images[] | select(.angle_to_request_rad * 57.29577951308232 > $s)] | length' c40.json)
+  worst=$(jq '[.images[].angle_to_request_rad] | max * 57.29577951308232 * 100 | round / 100' c40.json)
   [ "$far" -gt 0 ]
-  [[ "$stderr" == "replay: $LP: $far of 40 requests are farther from the nearest recorded light than the source's spacing ("* ]]
+  [[ "$stderr" == "replay: $LP: 40 of 40 requests were lit from another direction, up to ${worst}"*" degrees away ($far farther than the source's spacing, $(printf %.2f "$spacing") degrees)"* ]]
   [ "$(printf '%s\n' "$stderr" | grep -c .)" -eq 1 ]
+  # snap says the same of the requests it moves farther than the spacing
+  run --separate-stderr replay snap "$LP" --set f40.json -o snapped.json
+  [[ "$stderr" == "replay: $LP: $far of 40 requests moved farther than the source's spacing ($(printf %.2f "$spacing") degrees), up to ${worst}"* ]]
 }

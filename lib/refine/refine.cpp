@@ -207,6 +207,15 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     return std::array<int, 3>{tri.ids[tri.tris[t][0]], tri.ids[tri.tris[t][1]], tri.ids[tri.tris[t][2]]};
   };
   int refinable = 0;
+  // a pool's directions that no direction of the set is (by source id)
+  std::vector<char> pool_open;
+  if (opt.from_pool) {
+    std::set<int> used;
+    for (size_t i = 0; i < set.ids.size(); ++i)
+      if (set.source_id(i) >= 0) used.insert(set.source_id(i));
+    for (size_t k = 0; k < opt.pool.ids.size(); ++k)
+      pool_open.push_back(opt.pool.source_id(k) >= 0 && !used.count(opt.pool.source_id(k)) && opt.pool.dirs[k].z() >= 0);
+  }
   for (int rank = 0; rank < nt && static_cast<int>(r.inserted.size()) < room; ++rank) {
     const int t = order[rank];
     const double radius = tri.circumradius_rad[t];
@@ -218,9 +227,36 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
       r.skipped.push_back({ids_of(t), "error below the tolerance"});
       continue;
     }
-    ++refinable;
     Vec3 c = tri.circumcentre[t];
     std::string note;
+    const double gap = std::max(opt.min_radius_rad, 0.5 * radius);
+    auto far_from_set = [&](const Vec3& d) {
+      for (const Vec3& e : set.dirs)
+        if (angle_between(e, d) < 0.5 * opt.min_radius_rad) return false;
+      return true;
+    };
+    if (opt.from_pool) {  // the unused source direction nearest the circumcentre, inside the circumcircle
+      int best = -1;
+      double best_angle = radius;
+      for (size_t k = 0; k < pool_open.size(); ++k) {
+        if (!pool_open[k]) continue;
+        const double a = angle_between(opt.pool.dirs[k], c);
+        if (a >= best_angle) continue;
+        bool clear = far_from_set(opt.pool.dirs[k]);
+        for (const auto& ins : r.inserted) clear = clear && angle_between(ins.dir, opt.pool.dirs[k]) >= gap;
+        if (clear) best = static_cast<int>(k), best_angle = a;
+      }
+      if (best < 0) {
+        r.skipped.push_back({ids_of(t), "no unused source direction inside its circumcircle"});
+        continue;
+      }
+      ++refinable;
+      pool_open[best] = 0;
+      r.inserted.push_back({next_id++, opt.pool.dirs[best], ids_of(t), r.tri_error[t], radius, rank + 1,
+                            "source direction " + std::to_string(opt.pool.source_ids[best]), opt.pool.source_ids[best], c});
+      continue;
+    }
+    ++refinable;
     if (c.z() < 0) {  // a circumcentre below the horizon moves up onto it: the rig lights the upper hemisphere
       c.z() = 0;
       c.normalize();
@@ -228,7 +264,6 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     }
     // Too close to a direction inserted in this iteration (the circumcentres of neighbouring, nearly co-circular
     // triangles nearly coincide) or, after moving onto the horizon, to an existing one: take the next triangle.
-    const double gap = std::max(opt.min_radius_rad, 0.5 * radius);
     bool close = false;
     for (const auto& ins : r.inserted)
       if (angle_between(ins.dir, c) < gap) {
@@ -237,9 +272,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
         break;
       }
     if (close) continue;
-    double nearest = M_PI;
-    for (const Vec3& d : set.dirs) nearest = std::min(nearest, angle_between(d, c));
-    if (nearest < 0.5 * opt.min_radius_rad) {
+    if (!far_from_set(c)) {
       r.skipped.push_back({ids_of(t), "circumcentre close to an existing direction"});
       continue;
     }
@@ -252,7 +285,11 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     if (!inside && note.empty()) note = "circumcentre outside its triangle";
     r.inserted.push_back({next_id++, c, ids_of(t), r.tri_error[t], radius, rank + 1, note});
   }
+  r.next.source_ids.resize(set.ids.size(), -1);
+  r.next.requested.resize(set.ids.size(), Vec3::Constant(NAN));
   for (const auto& ins : r.inserted) {
+    r.next.source_ids.push_back(ins.source_id);
+    r.next.requested.push_back(ins.requested);
     r.next.ids.push_back(ins.id);
     r.next.dirs.push_back(ins.dir);
     r.next.kernels.push_back(kernel);
@@ -261,7 +298,9 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   // The paper stopped the bottle once fewer than m directions could be inserted; here the last few are inserted
   // too, and the session stops when none can be (the next iteration may find new work around them).
   if (r.inserted.empty())
-    r.stop = refinable == 0 ? "no triangle left to refine (all below the minimum circumradius or the error tolerance)"
+    r.stop = refinable == 0 ? opt.from_pool ? "no triangle left to refine from this source (below the minimum circumradius, "
+                                              "the error tolerance, or no unused source direction inside its circumcircle)"
+                                            : "no triangle left to refine (all below the minimum circumradius or the error tolerance)"
                             : "no circumcentre far enough from the directions there are";
   else if (opt.budget > 0 && static_cast<int>(r.next.ids.size()) >= opt.budget)
     r.stop = "budget of " + std::to_string(opt.budget) + " images reached";

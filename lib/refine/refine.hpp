@@ -42,6 +42,11 @@ struct RefineOptions {
   int budget = 0;                            // images at most (0: no limit)
   double plateau = 0;                        // stop when the total error fell by less than this fraction ...
   int patience = 3;                          // ... in each of this many iterations in a row
+  // A replay source (refine-next --pool): each new direction is the source direction nearest the circumcentre among
+  // those no direction of the set uses, inside the triangle's circumcircle; a triangle with none is not refinable
+  // from this source. The pool's directions name their source_id (replay split).
+  bool from_pool = false;
+  DirectionSet pool;
   std::string images = "images";
   std::string analysis_cache;                // folder of the analysis cache (field/analysis_cache.hpp); "": none
   Roi roi;
@@ -55,6 +60,8 @@ struct Insertion {
   double triangle_error, circumradius_rad;
   int rank;  // 1 = the worst triangle
   std::string note;
+  int source_id = -1;                         // from a pool: the source direction taken ...
+  Vec3 requested = Vec3::Constant(NAN);       // ... in place of this circumcentre
 };
 
 struct RefineResult {

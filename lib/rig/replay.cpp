@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <random>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -198,6 +200,90 @@ int nearest(const DenseSource& s, const Vec3& d) {
   }
   if (best < 0) throw Error(s.root, "", "the dense data set holds no directions");
   return best;
+}
+
+int source_index(const DenseSource& s, int id) {
+  for (size_t i = 0; i < s.ids.size(); ++i)
+    if (s.ids[i] == id) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<int> answer_requests(const DenseSource& s, const DirectionSet& set, const std::vector<char>& allowed,
+                                 const std::string& where) {
+  const size_t n = set.ids.size();
+  std::vector<int> answer(n, -1), used_by(s.ids.size(), -1);
+  for (size_t i = 0; i < n; ++i) {  // the directions that name their source entry take it first
+    const int sid = set.source_id(i);
+    if (sid < 0) continue;
+    const std::string field = "directions[" + std::to_string(i) + "].source_id";
+    const int k = source_index(s, sid);
+    if (k < 0) throw Error(where, field, "is " + std::to_string(sid) + ", which " + s.root + " does not hold: the set was made for another source");
+    if (angle_between(s.dirs[k], set.dirs[i]) > 1e-6)
+      throw Error(where, field, "is " + std::to_string(sid) + ", whose direction in " + s.root + " is " +
+                                    std::to_string(angle_between(s.dirs[k], set.dirs[i]) * 180 / M_PI) +
+                                    " degrees from this one: the set was made for another source");
+    if (used_by[k] >= 0)
+      throw Error(where, field, "is " + std::to_string(sid) + ", as for id " + std::to_string(set.ids[used_by[k]]) +
+                                    ": a source image answers one direction of a field");
+    used_by[k] = static_cast<int>(i), answer[i] = k;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (answer[i] >= 0) continue;
+    int best = -1;
+    double best_dot = -2;
+    for (size_t k = 0; k < s.dirs.size(); ++k) {
+      if (used_by[k] >= 0 || (!allowed.empty() && !allowed[k])) continue;
+      const double c = s.dirs[k].dot(set.dirs[i]);
+      if (c > best_dot) best_dot = c, best = static_cast<int>(k);
+    }
+    if (best < 0) {
+      size_t open = 0;
+      for (size_t k = 0; k < s.dirs.size(); ++k) open += allowed.empty() || allowed[k];
+      throw Error(where, "", "asks for " + std::to_string(n) + " directions; the source has " + std::to_string(open) +
+                                 (open < s.ids.size() ? " of its " + std::to_string(s.ids.size()) + " to answer from (the rest held out)" : " to answer from") +
+                                 ", each used once: ask for fewer" + (open < s.ids.size() ? " or hold less out (REF_FRACTION)" : ""));
+    }
+    used_by[best] = static_cast<int>(i), answer[i] = best;
+  }
+  return answer;
+}
+
+std::vector<char> pool_mask(const DenseSource& s, const DirectionSet& pool, const std::string& where) {
+  std::vector<char> mask(s.ids.size(), 0);
+  for (size_t i = 0; i < pool.ids.size(); ++i) {
+    const std::string field = "directions[" + std::to_string(i) + "].source_id";
+    const int k = source_index(s, pool.source_id(i));
+    if (pool.source_id(i) < 0) throw Error(where, field, "is missing: a pool names the source entry of each direction");
+    if (k < 0 || angle_between(s.dirs[k], pool.dirs[i]) > 1e-6)
+      throw Error(where, field, "is " + std::to_string(pool.source_id(i)) + ", not a direction of " + s.root + ": the pool was drawn from another source");
+    mask[k] = 1;
+  }
+  return mask;
+}
+
+std::vector<int> draw_reference(const DenseSource& s, double fraction, unsigned seed) {
+  const size_t n = s.ids.size();
+  const size_t k = static_cast<size_t>(std::lround(fraction * static_cast<double>(n)));
+  std::vector<int> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
+  std::mt19937 rng(seed);  // mt19937's sequence is fixed by the standard; the draw from it is ours
+  for (size_t i = 0; i < k; ++i) std::swap(order[i], order[i + rng() % (n - i)]);
+  std::vector<int> ref(order.begin(), order.begin() + static_cast<long>(k));
+  std::sort(ref.begin(), ref.end());
+  return ref;
+}
+
+double source_spacing_rad(const DenseSource& s) {
+  if (s.dirs.size() < 2) return 0;
+  std::vector<double> nn;
+  for (size_t a = 0; a < s.dirs.size(); ++a) {
+    double best = -2;
+    for (size_t b = 0; b < s.dirs.size(); ++b)
+      if (a != b) best = std::max(best, s.dirs[a].dot(s.dirs[b]));
+    nn.push_back(best);
+  }
+  std::nth_element(nn.begin(), nn.begin() + static_cast<long>(nn.size() / 2), nn.end(), std::greater<double>());
+  return std::acos(std::clamp(nn[nn.size() / 2], -1.0, 1.0));
 }
 
 Image read_source_image(const DenseSource& s, int i) {

@@ -8,6 +8,7 @@
 
 #include "image/exr.hpp"
 #include "sphere/direction.hpp"
+#include "sphere/direction_set.hpp"
 
 namespace rf {
 
@@ -43,6 +44,22 @@ struct DenseSource {
 DenseSource open_dense_source(const std::string& spec, std::vector<std::string>* notes = nullptr, bool strict = false);
 // Index of the recorded direction nearest to d (ties: the lower index).
 int nearest(const DenseSource& s, const Vec3& d);
+// The index of the source's entry with this id (-1: none).
+int source_index(const DenseSource& s, int id);
+
+// What answers each direction of `set`, a source image at most once: a direction that names its source_id gets that
+// entry (refused if the source has none or its direction differs, or two directions name one); the others, in the
+// set's order, the nearest entry not yet used among those `allowed` (empty: all), refused when none is left.
+// `where`: the set's file, for messages.
+std::vector<int> answer_requests(const DenseSource& s, const DirectionSet& set, const std::vector<char>& allowed,
+                                 const std::string& where);
+// The entries of `pool` (an rf/set/1 whose directions name their source_id): the mask answer_requests takes.
+std::vector<char> pool_mask(const DenseSource& s, const DirectionSet& pool, const std::string& where);
+// A held-out reference: round(fraction * size) entries drawn at random (seeded; the same seed, the same draw), in
+// the source's order. The rest is the pool the field may be captured from.
+std::vector<int> draw_reference(const DenseSource& s, double fraction, unsigned seed);
+// The source's own spacing: the median angle from an entry to its nearest neighbour (0 for one entry).
+double source_spacing_rad(const DenseSource& s);
 // The recorded image: OpenEXR as it is; 16-bit PNG and TIFF linear (0-65535 for 0-1); 8-bit JPEG and PNG decoded
 // to linear through the sRGB curve.
 Image read_source_image(const DenseSource& s, int index);

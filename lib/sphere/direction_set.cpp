@@ -46,6 +46,10 @@ DirectionSet read_set(const std::string& path, json* doc_out) {
       s.dirs.push_back(parse_direction(ds[i], field));
       s.kernels.push_back(ds[i].value("kernel", ""));
       s.inserted.push_back(ds[i].value("iteration", 0));
+      s.source_ids.push_back(ds[i].value("source_id", -1));
+      s.requested.push_back(ds[i].contains("requested_theta_rad")
+                                ? dir_from_theta_phi(ds[i]["requested_theta_rad"].get<double>(), ds[i]["requested_phi_rad"].get<double>())
+                                : Vec3::Constant(NAN));
     }
     if (doc_out) *doc_out = std::move(doc);
     return s;
@@ -58,6 +62,12 @@ json set_to_json(const DirectionSet& s) {
     json d{{"id", s.ids[i]}, {"theta_rad", theta_of(s.dirs[i])}, {"phi_rad", phi_of(s.dirs[i])}};
     if (!s.kernels[i].empty()) d["kernel"] = s.kernels[i];
     d["iteration"] = s.inserted[i];
+    if (s.source_id(i) >= 0) d["source_id"] = s.source_ids[i];
+    if (i < s.requested.size() && s.requested[i].allFinite()) {
+      d["requested_theta_rad"] = theta_of(s.requested[i]);
+      d["requested_phi_rad"] = phi_of(s.requested[i]);
+      d["requested_angle_rad"] = angle_between(s.requested[i], s.dirs[i]);
+    }
     dirs.push_back(d);
   }
   return json{{"schema", schema_id("set")}, {"convention", s.convention}, {"iteration", s.iteration}, {"directions", dirs}};

@@ -15,6 +15,12 @@ struct DirectionSet {
   std::vector<Vec3> dirs;
   std::vector<std::string> kernels;  // "" where the file names none
   std::vector<int> inserted;         // iteration of insertion
+  // A set answered from a replay source (rig/replay.hpp): the source direction each one is (-1: none), and the
+  // direction that was asked for before it was moved onto that source direction (NaN: none). Either may be shorter
+  // than ids (the rest: none).
+  std::vector<int> source_ids;
+  std::vector<Vec3> requested;
+  int source_id(size_t i) const { return i < source_ids.size() ? source_ids[i] : -1; }
 };
 
 // Reads and validates an rf/set/1 manifest: ids unique, angles finite. Errors name the file and the field.

@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::IsMember({"latlong", "angular", "fisheye"}));
   tool.app.add_option("--light-rotate-deg", light_rotate_deg, "the light turned about the vertical axis")
       ->capture_default_str();
+  std::string pool_path;
+  tool.app.add_option("--pool", pool_path,
+                      "a replay source's pool (replay split): each new direction is the unused source direction nearest "
+                      "the circumcentre, inside the triangle's circumcircle");
   tool.app.add_option("--analysis-cache", opt.analysis_cache,
                       "keep the images as the analysis sees them (cropped, box-filtered, raw floats) in this folder, "
                       "each entry used only while its image file is unchanged");
@@ -86,6 +90,14 @@ int main(int argc, char** argv) {
       return;
     }
     const rf::Triangulation tri = rf::read_tri(tri_path);
+    if (!pool_path.empty()) {
+      opt.from_pool = true;
+      opt.pool = rf::read_set(pool_path);
+      for (size_t k = 0; k < opt.pool.ids.size(); ++k)
+        if (opt.pool.source_id(k) < 0)
+          throw rf::Error(pool_path, "directions[" + std::to_string(k) + "].source_id", "is missing: a pool names the source entry of each direction (replay split writes one)");
+      inputs.push_back(pool_path);
+    }
     if (!opt.analysis_cache.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(opt.analysis_cache, ec);
@@ -141,6 +153,11 @@ int main(int argc, char** argv) {
       ins.push_back({{"id", x.id}, {"theta_rad", rf::theta_of(x.dir)}, {"phi_rad", rf::phi_of(x.dir)},
                      {"triangle", x.triangle_ids}, {"triangle_error", x.triangle_error},
                      {"circumradius_rad", x.circumradius_rad}, {"rank", x.rank}, {"note", x.note}});
+    for (size_t k = 0; k < r.inserted.size(); ++k) {
+      if (r.inserted[k].source_id < 0) continue;  // from a pool: the source direction, and how far the circumcentre is
+      ins[k]["source_id"] = r.inserted[k].source_id;
+      ins[k]["circumcentre_angle_rad"] = rf::angle_between(r.inserted[k].requested, r.inserted[k].dir);
+    }
     for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});
     rf::json errors{{"schema", rf::schema_id("errors")}, {"set", set_path}, {"triangulation", tri_path},
                     {"iteration", set.iteration}, {"error", rf::error_measure_name(opt.measure)},
