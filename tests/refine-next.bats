@@ -154,14 +154,20 @@ setup() {
     | ($new | unique | length) == 12
     and all($e[0].inserted[]; . as $x | $pool[$x.source_id | tostring] as $d
         | ($d.theta_rad - $x.theta_rad | fabs) < 1e-12 and ($d.phi_rad - $x.phi_rad | fabs) < 1e-12
-        and ($used | index([$x.source_id]) | not) and ($ref | index([$x.source_id]) | not)
-        and $x.circumcentre_angle_rad < $x.circumradius_rad)'
-  # the first choice, by brute force: of the unused pool directions, the nearest to its triangle's circumcentre
+        and ($used | index([$x.source_id]) | not) and ($ref | index([$x.source_id]) | not))'
+  # inside the circumcircle: closer to its triangle's circumcentre (tri.json) than the circumradius
+  jq -n -e --slurpfile e e.json --slurpfile t t.json '
+    def v: [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)];
+    all($e[0].inserted[]; . as $x | ($t[0].triangles[] | select(.ids == $x.triangle)) as $tr | ($x | v) as $d
+        | ([$d[0] * $tr.circumcentre[0] + $d[1] * $tr.circumcentre[1] + $d[2] * $tr.circumcentre[2], 1] | min | acos) < $tr.circumradius_rad)'
+  # the first choice, by brute force: of the unused pool directions, the nearest to its triangle's circumcentre (on
+  # the horizon if below it)
   tri=$(jq -c '.inserted[0].triangle' e.json)
   cc=$(jq -c --argjson t "$tri" '.triangles[] | select(.ids == $t) | .circumcentre' t.json)
-  jq -n -e --argjson c "$cc" --slurpfile p pool.json --slurpfile s s.json --slurpfile e e.json '
+  jq -n -e --argjson cc "$cc" --slurpfile p pool.json --slurpfile s s.json --slurpfile e e.json '
     def v: [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)];
-    [$s[0].directions[].source_id] as $used
+    (if $cc[2] < 0 then ($cc[0] * $cc[0] + $cc[1] * $cc[1] | sqrt) as $l | [$cc[0] / $l, $cc[1] / $l, 0] else $cc end) as $c
+    | [$s[0].directions[].source_id] as $used
     | [$p[0].directions[] | select(.source_id as $i | $used | index([$i]) | not)]
     | max_by(v as $a | $a[0] * $c[0] + $a[1] * $c[1] + $a[2] * $c[2]) | .source_id == $e[0].inserted[0].source_id'
   # the next set keeps each direction's source, so the camera answers it with that image and no other

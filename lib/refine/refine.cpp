@@ -235,12 +235,14 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
         if (angle_between(e, d) < 0.5 * opt.min_radius_rad) return false;
       return true;
     };
-    if (opt.from_pool) {  // the unused source direction nearest the circumcentre, inside the circumcircle
+    if (opt.from_pool) {  // the unused source direction nearest the circumcentre (on the horizon if below it), inside the circumcircle
+      Vec3 asked = c;
+      if (asked.z() < 0) asked.z() = 0, asked.normalize();
       int best = -1;
-      double best_angle = radius;
+      double best_angle = M_PI;
       for (size_t k = 0; k < pool_open.size(); ++k) {
-        if (!pool_open[k]) continue;
-        const double a = angle_between(opt.pool.dirs[k], c);
+        if (!pool_open[k] || angle_between(opt.pool.dirs[k], c) >= radius) continue;
+        const double a = angle_between(opt.pool.dirs[k], asked);
         if (a >= best_angle) continue;
         bool clear = far_from_set(opt.pool.dirs[k]);
         for (const auto& ins : r.inserted) clear = clear && angle_between(ins.dir, opt.pool.dirs[k]) >= gap;
@@ -253,7 +255,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
       ++refinable;
       pool_open[best] = 0;
       r.inserted.push_back({next_id++, opt.pool.dirs[best], ids_of(t), r.tri_error[t], radius, rank + 1,
-                            "source direction " + std::to_string(opt.pool.source_ids[best]), opt.pool.source_ids[best], c});
+                            "source direction " + std::to_string(opt.pool.source_ids[best]), opt.pool.source_ids[best], asked});
       continue;
     }
     ++refinable;

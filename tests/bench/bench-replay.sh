@@ -13,6 +13,7 @@
 # and peak memory beside. Anchor: the prototype's numbers quoted in issue 15 (a 3000-image circuit board, 2000 as the
 # source, 1000 as the reference: adaptive 128 at request 0.0232, where lit 0.0089; fixed 1024 0.0092).
 set -euo pipefail
+shopt -s inherit_errexit
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 B=$ROOT/bin
 OUT=$ROOT/build/bench
@@ -102,7 +103,7 @@ for seed in $SEEDS; do
     def v: [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)];
     ([$f[0].directions[].source_id] - ([$f[0].directions[].source_id] - [$r[0].directions[].source_id]) | length) as $shared
     | [$f[0].directions[] | v] as $a | [$r[0].directions[] | v]
-    | [.[] as $b | $a[] | .[0] * $b[0] + .[1] * $b[1] + .[2] * $b[2]] | max | acos * 57.29577951308232 | "\(.) \($shared)"' >> "$W/closest.txt"
+    | [.[] as $b | $a[] | .[0] * $b[0] + .[1] * $b[1] + .[2] * $b[2]] | [max, 1] | min | acos * 57.29577951308232 | "\(.) \($shared)"' >> "$W/closest.txt"
 done
 
 col() {  # method n column -> "mean [min, max]"
