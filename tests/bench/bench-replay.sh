@@ -99,7 +99,7 @@ for seed in $SEEDS; do
     echo "adaptive,$seed,$n,${e/ /,},${q/ /,},${t// /,}" >> "$CSV"
   done
   # the held-out reference and the field share no image; the closest pair of directions, for the record
-  jq -n --slurpfile f "$A/iter/$j/set.json" --slurpfile r "$A/ref/set.json" '
+  jq -r -n --slurpfile f "$A/iter/$j/set.json" --slurpfile r "$A/ref/set.json" '
     def v: [(.theta_rad | sin) * (.phi_rad | cos), (.theta_rad | sin) * (.phi_rad | sin), (.theta_rad | cos)];
     ([$f[0].directions[].source_id] - ([$f[0].directions[].source_id] - [$r[0].directions[].source_id]) | length) as $shared
     | [$f[0].directions[] | v] as $a | [$r[0].directions[] | v]
