@@ -104,10 +104,24 @@ $(ENV): $(MAP)
 	@mkdir -p $(@D)
 	cp $< $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 
-$(WEIGHTS): $(FIELD_TRI) $(ENV)
+# SCHEME=auto: beyond the paper, for sparse captures: the final field's own interpolating RBF, its width, ridge and
+# degree chosen by leave-one-out on its images (scheme-fit, scheme.json), for the weights and the evaluation; its
+# nested leave-one-out error beside barycentric's in the summary. Refinement stays barycentric (solid-angle).
+ifeq ($(SCHEME),auto)
+SCHEME_FIT := $(SESSION)/scheme.json
+SCHEME_ARGS := --rbf scheme.json
+REFINE_SCHEME := solid-angle
+$(SCHEME_FIT): $(FIELD_TRI) $(FIELD_CAPTURE)
+	$(step) $(BIN)/scheme-fit $(call in_session,$<) --images images --box $(BOX) -o scheme.json
+else
+SCHEME_ARGS = --scheme $(SCHEME)
+REFINE_SCHEME = $(SCHEME)
+endif
+
+$(WEIGHTS): $(FIELD_TRI) $(ENV) $(SCHEME_FIT)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/weights $(call in_session,$<) --map $(call in_session,$(ENV)) --rotate-deg $(ROTATE_DEG) \
-	  --scheme $(SCHEME) -o $(call in_session,$@)
+	  $(SCHEME_ARGS) -o $(call in_session,$@)
 
 $(RENDER): $(WEIGHTS) $(FIELD_CAPTURE)
 	@mkdir -p $(@D)
@@ -135,15 +149,19 @@ ifeq ($(if $(REPLAY_SOURCE),$(REF_FRACTION)),0)
 # EVAL_WHAT: what the summary's error line says the error is against (a jq string fragment)
 $(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE)
 	@mkdir -p $(@D)
-	$(step) $(BIN)/sse-eval $(call in_session,$<) --images images --loo --box $(BOX) --scheme $(SCHEME) -o $(call in_session,$@)
-EVAL_WHAT = leave-one-out over the \(.references) images of the field (REF_FRACTION=0: nothing held out)
+	$(step) $(BIN)/sse-eval $(call in_session,$<) --images images --loo --box $(BOX) --scheme $(REFINE_SCHEME) -o $(call in_session,$@)
+EVAL_WHAT = leave-one-out over the \(.references) images of the field (REF_FRACTION=0: nothing held out$(if $(SCHEME_FIT),; barycentric))
 else
-$(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE)
+$(EVAL): $(FIELD_TRI) $(FIELD_CAPTURE) $(REF_CAPTURE) $(SCHEME_FIT)
 	@mkdir -p $(@D)
 	$(step) $(BIN)/sse-eval $(call in_session,$<) --images images --reference $(call in_session,$(REF_SET)) \
-	  --reference-images ref/images --box $(BOX) --scheme $(SCHEME) -o $(call in_session,$@)
+	  --reference-images ref/images --box $(BOX) $(SCHEME_ARGS) -o $(call in_session,$@)
 EVAL_WHAT = against \(.references) reference directions$(if $(REPLAY_SOURCE), held out of the source (REF_FRACTION=$(REF_FRACTION); none in the field))
 endif
+
+# the summary's line on the fitted scheme (SCHEME=auto)
+SCHEME_LINE = jq -r '"scheme     auto: a Gaussian RBF over the \(.ids | length) directions, width \(.width_rad * 57.29577951308232 * 100 | round / 100)°, ridge \(.ridge), degree \(.degree), chosen by leave-one-out; nested leave-one-out relative error \(.loo.rbf_nested * 1e5 | round / 1e5) against barycentric \(.loo.barycentric * 1e5 | round / 1e5) (\(.loo.rbf_nested / .loo.barycentric * 1000 | round / 1000)x)"'
+scheme_summary = @$(if $(SCHEME_FIT),$(SCHEME_LINE) $(SCHEME_FIT),true)
 
 # hdr-sim: the camera's response, recovered once from CAL_N brackets of even directions (section 5.1)
 $(SESSION)/calibration/set.json:

@@ -37,7 +37,7 @@ $(foreach i,$(call iters_of,$(1)),
 $(1)/report/eval/$(notdir $(i:%/=%)).json: $(i)tri.json $(i)capture.json $(1)/ref/capture.json
 	@mkdir -p $$(@D)
 	$$(call step,$(1)) $(BIN)/sse-eval $(patsubst $(1)/%,%,$(i))tri.json --images images --reference ref/set.json \
-	  --reference-images ref/images --box $(shell jq -r '.parameters.BOX // 1' $(1)/session.json) --scheme $(shell jq -r '.parameters.SCHEME // "solid-angle"' $(1)/session.json) -q \
+	  --reference-images ref/images --box $(shell jq -r '.parameters.BOX // 1' $(1)/session.json) --scheme $(shell jq -r '.parameters.SCHEME // "solid-angle" | if . == "auto" then "solid-angle" else . end' $(1)/session.json) -q \
 	  -o $$(patsubst $(1)/%,%,$$@)
 )
 $(OUT)/data/$(2)-curve.dat: $(foreach i,$(call iters_of,$(1)),$(1)/report/eval/$(notdir $(i:%/=%)).json)
@@ -48,7 +48,7 @@ $(OUT)/data/$(2)-curve.dat: $(foreach i,$(call iters_of,$(1)),$(1)/report/eval/$
 $(1)/report/eval/two-level.json: $(3)tri.json $(1)/two-level/set.json $(1)/ref/capture.json
 	@mkdir -p $$(@D)
 	$$(call step,$(1)) $(BIN)/sse-eval $(patsubst $(1)/%,%,$(3))tri.json --images two-level/images --reference ref/set.json \
-	  --reference-images ref/images --box $(shell jq -r '.parameters.BOX // 1' $(1)/session.json) --scheme $(shell jq -r '.parameters.SCHEME // "solid-angle"' $(1)/session.json) -q \
+	  --reference-images ref/images --box $(shell jq -r '.parameters.BOX // 1' $(1)/session.json) --scheme $(shell jq -r '.parameters.SCHEME // "solid-angle" | if . == "auto" then "solid-angle" else . end' $(1)/session.json) -q \
 	  --any-kernel -o report/eval/two-level.json
 $(OUT)/data/$(2)-two-level-curve.dat: $(1)/report/eval/two-level.json $(1)/two-level/set.json
 	@mkdir -p $$(@D)

@@ -115,4 +115,14 @@ Image predict(const Lambda& l, const std::vector<Image>& field) {
   return pred;
 }
 
+Image predict(const std::vector<double>& w, const std::vector<Image>& field) {
+  Image pred = field[0];
+  std::vector<double> acc(pred.rgb.size(), 0.0);
+  for (size_t i = 0; i < field.size(); ++i)
+    if (w[i] != 0)
+      for (size_t k = 0; k < acc.size(); ++k) acc[k] += w[i] * field[i].rgb[k];
+  for (size_t k = 0; k < acc.size(); ++k) pred.rgb[k] = static_cast<float>(acc[k]);
+  return pred;
+}
+
 }  // namespace rf

@@ -37,6 +37,8 @@ Image crop_and_box(const Image& img, const Roi& roi, int box, const std::string&
 // The field's image at a direction: its (at most three) images weighted by lambda (Eq. 9), indexed by vertex;
 // the size and attributes of field[0].
 Image predict(const Lambda& l, const std::vector<Image>& field);
+// The same with a weight per image of the field (an RBF's dense weights, light/rbf.hpp).
+Image predict(const std::vector<double>& w, const std::vector<Image>& field);
 
 // Sum of squared differences over pixels and channels.
 double sse(const Image& a, const Image& b);

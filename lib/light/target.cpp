@@ -78,13 +78,21 @@ void add_lambda(const Lambda& l, const Rgb& rad_times_omega, std::vector<Rgb>& d
 
 }  // namespace
 
-namespace {
 void check_map_shape(const Image& map, const MapLight& how) {
   if (how.projection == Projection::angular && map.width != map.height)
     throw Error("", "map", "an angular map must be square, this one is " + std::to_string(map.width) + "x" +
                                std::to_string(map.height));
 }
-}  // namespace
+
+void texel_lights_in_row(const Image& map, const MapLight& how, int y, std::vector<TexelLight>& out) {
+  out.clear();
+  const double cr = std::cos(how.rotate_rad), sr = std::sin(how.rotate_rad);
+  for (int x = 0; x < map.width; ++x) {
+    TexelPart parts[2];
+    const int np = texel_parts(map, how, x, y, parts);
+    for (int p = 0; p < np; ++p) out.push_back({rotate_about_z(parts[p].dir, cr, sr), parts[p].solid_angle, map.at(x, y)});
+  }
+}
 
 std::vector<double> light_per_triangle(const Locator& loc, const Image& map, const MapLight& how) {
   check_map_shape(map, how);
@@ -98,26 +106,23 @@ std::vector<double> light_per_triangle(const Locator& loc, const Image& map, con
       const int a = tri.tris[t][e], b = tri.tris[t][(e + 1) % 3];
       edge_triangle[{std::min(a, b), std::max(a, b)}] = static_cast<int>(t);
     }
-  const double cr = std::cos(how.rotate_rad), sr = std::sin(how.rotate_rad);
-  for (int y = 0; y < map.height; ++y)
-    for (int x = 0; x < map.width; ++x) {
-      TexelPart parts[2];
-      const int np = texel_parts(map, how, x, y, parts);
-      const float* px = map.at(x, y);
-      for (int p = 0; p < np; ++p) {
-        const Vec3 d = rotate_about_z(parts[p].dir, cr, sr);
-        if (d.z() < 0) continue;
-        int t = loc.find(d);
-        if (t < 0) {
-          const Lambda arc = lambda_on_arc(tri, d);
-          const auto it = arc.v[1] < 0 ? edge_triangle.end()
-                                       : edge_triangle.find({std::min(arc.v[0], arc.v[1]), std::max(arc.v[0], arc.v[1])});
-          if (it == edge_triangle.end()) continue;
-          t = it->second;
-        }
-        w[t] += how.scale * (static_cast<double>(px[0]) + px[1] + px[2]) / 3 * parts[p].solid_angle;
+  std::vector<TexelLight> row;
+  for (int y = 0; y < map.height; ++y) {
+    texel_lights_in_row(map, how, y, row);
+    for (const TexelLight& tl : row) {
+      const Vec3& d = tl.dir;
+      if (d.z() < 0) continue;
+      int t = loc.find(d);
+      if (t < 0) {
+        const Lambda arc = lambda_on_arc(tri, d);
+        const auto it = arc.v[1] < 0 ? edge_triangle.end()
+                                     : edge_triangle.find({std::min(arc.v[0], arc.v[1]), std::max(arc.v[0], arc.v[1])});
+        if (it == edge_triangle.end()) continue;
+        t = it->second;
       }
+      w[t] += how.scale * (static_cast<double>(tl.px[0]) + tl.px[1] + tl.px[2]) / 3 * tl.solid_angle;
     }
+  }
   return w;
 }
 
@@ -127,35 +132,29 @@ LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map
   const int rows_per_block = 4;
   const int nblocks = (map.height + rows_per_block - 1) / rows_per_block;
   std::vector<Block> blocks(nblocks);
-  const double cr = std::cos(how.rotate_rad), sr = std::sin(how.rotate_rad);
 #pragma omp parallel
   {
     std::vector<Rgb> dense(n, Rgb{{0, 0, 0}});
     std::vector<int> touched;
+    std::vector<TexelLight> row;
 #pragma omp for schedule(dynamic, 1)
     for (int b = 0; b < nblocks; ++b) {
       Block& out = blocks[b];
       touched.clear();
       for (int y = b * rows_per_block; y < std::min(map.height, (b + 1) * rows_per_block); ++y) {
-        for (int x = 0; x < map.width; ++x) {
-          TexelPart parts[2];
-          const int np = texel_parts(map, how, x, y, parts);
-          const float* px = map.at(x, y);
-          for (int p = 0; p < np; ++p) {
-            const Vec3& m = parts[p].dir;
-            const Vec3 d = rotate_about_z(m, cr, sr);
-            Rgb lw;
-            for (int c = 0; c < 3; ++c) lw[c] = how.scale * px[c] * parts[p].solid_angle;
-            if (d.z() < 0) {
-              for (int c = 0; c < 3; ++c) out.dropped[c] += lw[c];
-              continue;
-            }
-            out.solid_angle_upper += parts[p].solid_angle;
-            for (int c = 0; c < 3; ++c) out.upper[c] += lw[c];
-            if (lw[0] == 0 && lw[1] == 0 && lw[2] == 0) continue;
-            ++out.texels;
-            add_lambda(lambda_at(loc, d, scheme), lw, dense, touched);
+        texel_lights_in_row(map, how, y, row);
+        for (const TexelLight& tl : row) {
+          Rgb lw;
+          for (int c = 0; c < 3; ++c) lw[c] = how.scale * tl.px[c] * tl.solid_angle;
+          if (tl.dir.z() < 0) {
+            for (int c = 0; c < 3; ++c) out.dropped[c] += lw[c];
+            continue;
           }
+          out.solid_angle_upper += tl.solid_angle;
+          for (int c = 0; c < 3; ++c) out.upper[c] += lw[c];
+          if (lw[0] == 0 && lw[1] == 0 && lw[2] == 0) continue;
+          ++out.texels;
+          add_lambda(lambda_at(loc, tl.dir, scheme), lw, dense, touched);
         }
       }
       std::sort(touched.begin(), touched.end());

@@ -69,4 +69,15 @@ struct TexelPart {
 };
 int texel_parts(const Image& map, const MapLight& how, int x, int y, TexelPart parts[2]);
 
+// The texel parts of row y in order, each with its direction in the world (the map turned by how.rotate_rad), its
+// solid angle and its pixel: what every sum over a map's light iterates.
+struct TexelLight {
+  Vec3 dir;
+  double solid_angle;
+  const float* px;
+};
+void texel_lights_in_row(const Image& map, const MapLight& how, int y, std::vector<TexelLight>& out);
+// An angular map must be square.
+void check_map_shape(const Image& map, const MapLight& how);
+
 }  // namespace rf

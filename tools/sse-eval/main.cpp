@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <future>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
@@ -10,6 +11,7 @@
 #include "core/tool.hpp"
 #include "field/field.hpp"
 #include "light/interpolation.hpp"
+#include "light/rbf.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "refine/leave_one_out.hpp"
 #include "sphere/direction_set.hpp"
@@ -32,6 +34,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(1, 64));
   tool.app.add_option("--scheme", scheme_s, "interpolation: solid-angle or planar")
       ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
+  std::string rbf_path;
+  tool.app.add_option("--rbf", rbf_path, "predict with the RBF scheme-fit fitted to this field (rf/scheme/1) in place "
+                      "of --scheme (not with --loo: scheme-fit reports the RBF's nested leave-one-out)");
   tool.app.add_option("-o,--output", out, "evaluation (rf/eval/1), - for stdout")->capture_default_str();
   tool.app.add_flag("--any-kernel", any_kernel, "references may be taken with another kernel than the field (a "
                                              "two-level field against a narrow reference)");
@@ -70,8 +75,17 @@ int main(int argc, char** argv) {
       const auto slash = ref_set.find_last_of('/');
       ref_images = (slash == std::string::npos ? std::string(".") : ref_set.substr(0, slash)) + "/images";
     }
+    if (loo && !rbf_path.empty())
+      throw rf::UsageError("--rbf", "not with --loo: scheme-fit reports the RBF's leave-one-out error, nested so that no "
+                                    "image takes part in choosing the parameters that predict it");
     const rf::Triangulation t = rf::read_tri(tri_path);
     const rf::Scheme scheme = rf::parse_scheme(scheme_s);
+    std::optional<rf::RbfModel> rbf;
+    if (!rbf_path.empty()) {
+      rbf.emplace(rf::read_rbf(rbf_path, t));
+      scheme_s = "rbf";
+      doc["rbf"] = rf::rbf_record(rbf_path, *rbf);
+    }
     rf::DirectionSet refs;
     if (!loo) refs = rf::read_set(ref_set);
     if (!loo && refs.ids.empty()) throw rf::Error(ref_set, "directions", "is empty: no reference to measure the field against");
@@ -106,7 +120,12 @@ int main(int argc, char** argv) {
           jobs.push_back(std::async(std::launch::async, [&, r] {
             const std::string path = rf::image_path(ref_images, refs.ids[r]);
             const rf::Image ref = prep(path, &ref_like);
-            errs[r] = rf::sse(rf::predict(rf::lambda_at(loc, refs.dirs[r], scheme), field), ref);
+            if (rbf) {
+              const Eigen::VectorXd w = rbf->weights_at(refs.dirs[r]);
+              errs[r] = rf::sse(rf::predict(std::vector<double>(w.data(), w.data() + w.size()), field), ref);
+            } else {
+              errs[r] = rf::sse(rf::predict(rf::lambda_at(loc, refs.dirs[r], scheme), field), ref);
+            }
             ref_ss[r] = rf::sum_squares(ref);
           }));
         for (auto& j : jobs) j.get();
@@ -142,7 +161,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "sse-eval: %s: a reference direction is one of the field's own: its error is not held out\n",
                    ref_set.c_str());
     finish(total, ss, static_cast<long>(field[0].width) * field[0].height);
-    doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path, ref_set});
+    doc["producer"] = rf::producer(tool.name(), tool.args(), rbf_path.empty() ? std::vector<std::string>{tri_path, ref_set}
+                                                                             : std::vector<std::string>{tri_path, ref_set, rbf_path});
     rf::write_manifest(out, doc, "eval");
   });
 }

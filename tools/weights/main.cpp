@@ -1,11 +1,13 @@
 // weights: relighting weights k_i for a target light (paper Eq. 4), or interpolation weights at query directions.
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
 #include "core/tool.hpp"
 #include "image/exr.hpp"
+#include "light/rbf.hpp"
 #include "light/target.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "sphere/direction_set.hpp"
@@ -14,11 +16,19 @@ namespace {
 
 rf::json rgb(const rf::Rgb& v) { return rf::json::array({v[0], v[1], v[2]}); }
 
-rf::json lambda_doc(const rf::Locator& loc, rf::Scheme scheme, const std::vector<rf::Vec3>& dirs,
+rf::json lambda_doc(const rf::Locator& loc, rf::Scheme scheme, const rf::RbfModel* rbf, const std::vector<rf::Vec3>& dirs,
                     const std::vector<int>& ids) {
   const rf::Triangulation& t = loc.triangulation();
   rf::json qs = rf::json::array();
   for (size_t i = 0; i < dirs.size(); ++i) {
+    if (rbf) {  // every direction of the field weighs in
+      const Eigen::VectorXd w = rbf->weights_at(dirs[i]);
+      rf::json q{{"theta_rad", rf::theta_of(dirs[i])}, {"phi_rad", rf::phi_of(dirs[i])}, {"in", "rbf"},
+                 {"ids", t.ids}, {"lambda", std::vector<double>(w.data(), w.data() + w.size())}};
+      if (!ids.empty()) q["id"] = ids[i];
+      qs.push_back(q);
+      continue;
+    }
     const rf::Lambda l = rf::lambda_at(loc, dirs[i], scheme);
     rf::json q{{"theta_rad", rf::theta_of(dirs[i])}, {"phi_rad", rf::phi_of(dirs[i])},
                {"in", l.triangle >= 0 ? "triangle" : "arc"}};
@@ -56,6 +66,9 @@ int main(int argc, char** argv) {
                                                   "the shorter side)")->check(rf::positive());
   tool.app.add_option("--scheme", scheme_s, "solid-angle (the paper's Eq. 11) or planar (exactly continuous)")
       ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
+  std::string rbf_path;
+  tool.app.add_option("--rbf", rbf_path, "interpolate with the RBF scheme-fit fitted to this field (rf/scheme/1) in "
+                      "place of --scheme");
   tool.app.add_option("-o,--output", out, "manifest to write, - for stdout")->capture_default_str();
   bool quiet = false;
   tool.app.add_flag("-q,--quiet", quiet, "no note on the light from below the horizon (it is in the manifest's totals)");
@@ -70,6 +83,13 @@ int main(int argc, char** argv) {
     const rf::Locator loc(t);
     rf::json doc;
     std::vector<std::string> inputs{tri_path};
+    std::optional<rf::RbfModel> rbf;
+    if (!rbf_path.empty()) {
+      rbf.emplace(rf::read_rbf(rbf_path, t));
+      scheme_s = "rbf";
+      doc["rbf"] = rf::rbf_record(rbf_path, *rbf);
+      inputs.push_back(rbf_path);
+    }
     if (!at_path.empty() || !at_deg.empty()) {
       std::vector<rf::Vec3> dirs;
       std::vector<int> ids;
@@ -80,7 +100,7 @@ int main(int argc, char** argv) {
       } else {
         dirs.push_back(rf::dir_from_theta_phi(at_deg[0] * M_PI / 180, at_deg[1] * M_PI / 180));
       }
-      doc = lambda_doc(loc, scheme, dirs, ids);
+      doc.update(lambda_doc(loc, scheme, rbf ? &*rbf : nullptr, dirs, ids));
       doc["triangulation"] = tri_path;
       doc["scheme"] = scheme_s;
       doc["producer"] = rf::producer(tool.name(), tool.args(), inputs);
@@ -99,7 +119,9 @@ int main(int argc, char** argv) {
       how.scale = scale;
       if (centre.size() == 2) how.lens.cx = centre[0], how.lens.cy = centre[1];
       how.lens.radius = radius;
-      lw = rf::with_file(map_path, [&] { return rf::weights_for_map(loc, scheme, map, how); });
+      lw = rf::with_file(map_path, [&] {
+        return rbf ? rf::rbf_weights_for_map(*rbf, map, how) : rf::weights_for_map(loc, scheme, map, how);
+      });
       doc["light"] = {{"kind", "map"},        {"file", map_path},     {"projection", proj_s},
                       {"rotate_rad", how.rotate_rad}, {"scale", scale}, {"width", map.width},
                       {"height", map.height}};
@@ -119,7 +141,7 @@ int main(int argc, char** argv) {
           lights.push_back(d);
         }
       });
-      lw = rf::weights_for_lights(loc, scheme, lights);
+      lw = rbf ? rf::rbf_weights_for_lights(*rbf, lights) : rf::weights_for_lights(loc, scheme, lights);
       doc["light"] = {{"kind", "lights"}, {"file", lights_path}, {"rotate_rad", rotate_deg * M_PI / 180}, {"scale", scale}};
       light_file = lights_path;
     }
