@@ -41,3 +41,42 @@ for k in read loo old; do
              old) name="one process per light (60 x triangulate, sse-eval)" ;; esac
   printf "%-52s %8s %8s %12s %14s\n" "$name" "$(med $k 2)" "$(med $k 3)" "$(awk -v a="$(med $k 3)" -v b="$rl" 'BEGIN {printf "%.2fx", a / (b > 0 ? b : 1e-9)}')" "$err"
 done
+
+# The RBF of scheme-fit against barycentric interpolation on sparse captures: the real 60-light capture (nested
+# leave-one-out: the only honest error without a held-out set) and virtual ones (60 even directions of each scene,
+# 48x48, three pattern seeds: nested leave-one-out, and the error against 500 held-out rendered directions). Time:
+# scheme-fit (the grid of 98 width x ridge x degree fits, and the nested leave-one-out), median of 3, CPU.
+echo
+printf "%-34s %10s %14s %14s %8s %14s %14s %8s\n" "sparse capture" "fit CPU s" "nested: RBF" "barycentric" "ratio" \
+  "held out: RBF" "barycentric" "ratio"
+fit() {  # dir -> prints "cpu nested bary"
+  local t=""
+  for k in 1 2 3; do t="$t $(timed "$B/scheme-fit" "$1/tri.json" --images "$1/images" -o "$1/scheme.json" | awk '{print $2}')"; done
+  echo "$(tr ' ' '\n' <<<"$t" | sort -n | awk 'NF {a[++n] = $1} END {print a[int((n + 1) / 2)]}') $(jq -r '"\(.loo.rbf_nested) \(.loo.barycentric)"' "$1/scheme.json")"
+}
+read -r c nr nb <<<"$(fit imp)"
+printf "%-34s %10s %14.5g %14.5g %8.3f %14s %14s %8s\n" "real RTI dome (60 lights, 64x43)" "$c" "$nr" "$nb" "$(awk -v a="$nr" -v b="$nb" 'BEGIN {print a / b}')" - - -
+: > ratios.txt
+for scene in bottle board figure; do
+  R=ref-$scene
+  if [ ! -e "$R/done" ]; then
+    rm -rf "$R"; mkdir -p "$R/images"
+    "$B/fixed-pattern" -n 500 --seed 900 -o "$R/set.json"
+    "$B/rig-render" --scene "$scene" --set "$R/set.json" --out-dir "$R/images" --width 48 --height 48 -q
+    touch "$R/done"
+  fi
+  for seed in 1 2 3; do
+    S=sparse-$scene-$seed
+    rm -rf "$S"; mkdir -p "$S/images"
+    "$B/fixed-pattern" -n 60 --seed "$seed" -o "$S/set.json"
+    "$B/rig-render" --scene "$scene" --set "$S/set.json" --out-dir "$S/images" --width 48 --height 48 -q
+    "$B/triangulate" "$S/set.json" -o "$S/tri.json"
+    read -r c nr nb <<<"$(fit "$S")"
+    hr=$("$B/sse-eval" "$S/tri.json" --images "$S/images" --rbf "$S/scheme.json" --reference "$R/set.json" --reference-images "$R/images" -q | jq .relative_sse)
+    hb=$("$B/sse-eval" "$S/tri.json" --images "$S/images" --reference "$R/set.json" --reference-images "$R/images" -q | jq .relative_sse)
+    echo "$nr $nb $hr $hb" >> ratios.txt
+    printf "%-34s %10s %14.5g %14.5g %8.3f %14.5g %14.5g %8.3f\n" "$scene, 60 even, seed $seed" "$c" "$nr" "$nb" \
+      "$(awk -v a="$nr" -v b="$nb" 'BEGIN {print a / b}')" "$hr" "$hb" "$(awk -v a="$hr" -v b="$hb" 'BEGIN {print a / b}')"
+  done
+done
+awk '{ l += log($1 / $2); h += log($3 / $4); n++ } END { printf "virtual sparse captures, geometric mean of RBF / barycentric: nested leave-one-out %.3f, held out %.3f (%d captures)\n", exp(l / n), exp(h / n), n }' ratios.txt
