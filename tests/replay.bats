@@ -279,3 +279,27 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   run --separate-stderr replay snap "$LP" --set f40.json -o snapped.json
   [[ "$stderr" == "replay: $LP: $far of 40 requests moved farther than the source's spacing ($(printf %.2f "$spacing") degrees), up to ${worst}"* ]]
 }
+
+@test "lp-import and replay: a damaged JPEG is refused, not read as grey; an all-black capture is refused" {
+  mkdir -p cut/jpg
+  cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" cut/jpg/a.jpg
+  head -c 2000 "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0005.jpg" > cut/jpg/b.jpg  # cut short
+  printf '2\njpg/a.jpg 0 0 1\njpg/b.jpg 0.6 0 0.8\n' > cut/dirs.lp
+  run --separate-stderr lp-import cut/dirs.lp -o imp
+  [ "$status" -eq 1 ]
+  assert_one_line_error lp-import cut/jpg/b.jpg "cannot read JPEG (damaged or not a JPEG file): Premature end of JPEG file"
+  [ ! -e imp/set.json ]
+  jq -n '{schema: "rf/set/1", convention: "rf-zup", iteration: 0, directions: [{id: 0, theta_rad: 0.6, phi_rad: 0}]}' > one.json
+  run --separate-stderr replay cut/dirs.lp --set one.json --out-dir out
+  [ "$status" -eq 1 ]
+  assert_one_line_error replay cut/jpg/b.jpg "Premature end of JPEG file"
+  # every image black (the empty scene): nothing was recorded
+  mkdir -p dark/images
+  fixed-pattern -n 4 -o dark/set.json
+  rig-render --scene empty --set dark/set.json --out-dir dark/images --width 8 --height 8
+  lp-export dark/set.json --images images -o dark/dirs.lp  # the .lp names its images from its own folder
+  run --separate-stderr lp-import dark/dirs.lp -o dimp
+  [ "$status" -eq 1 ]
+  assert_one_line_error lp-import dark/dirs.lp "every image of the capture is black: nothing was recorded"
+  [ ! -e dimp/set.json ]
+}

@@ -21,6 +21,12 @@ void on_error(j_common_ptr cinfo) {
   (*cinfo->err->format_message)(cinfo, e->message);
   longjmp(e->jump, 1);
 }
+// libjpeg goes on through damaged data (a file cut short, corrupt entropy data) with a warning on stderr and grey
+// or repeated pixels in place of the image: here a warning is an error, so a damaged photograph is never read as
+// if it were whole.
+void on_message(j_common_ptr cinfo, int level) {
+  if (level < 0) on_error(cinfo);
+}
 }  // namespace
 
 float srgb_to_linear(float v) {
@@ -34,10 +40,11 @@ Image8 read_jpeg8(const std::string& path) {
   ErrorMgr err;
   cinfo.err = jpeg_std_error(&err.pub);
   err.pub.error_exit = on_error;
+  err.pub.emit_message = on_message;
   Image8 img;
   if (setjmp(err.jump)) {
     jpeg_destroy_decompress(&cinfo);
-    throw Error(path, "", std::string("cannot read JPEG: ") + err.message);
+    throw Error(path, "", std::string("cannot read JPEG (damaged or not a JPEG file): ") + err.message);
   }
   jpeg_create_decompress(&cinfo);
   jpeg_stdio_src(&cinfo, f.get());

@@ -31,8 +31,10 @@ int main(int argc, char** argv) {
                          " lights; images decoded to linear light: 8-bit through the sRGB curve, 16-bit as 0-65535 "
                          "for 0-1, OpenEXR as it is).\nid  direction (x, y, z; the .lp's frame)  file\n";
     int width = 0, height = 0;
+    bool lit = false;
     for (size_t i = 0; i < src.ids.size(); ++i) {
       rf::Image img = rf::read_source_image(src, static_cast<int>(i));
+      for (float v : img.rgb) lit = lit || v != 0;
       if (i == 0) width = img.width, height = img.height;
       if (img.width != width || img.height != height)
         throw rf::Error(src.files[i], "", "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
@@ -53,6 +55,8 @@ int main(int argc, char** argv) {
       std::snprintf(line, sizeof line, "%d  %.9f %.9f %.9f  ", src.ids[i], src.dirs[i].x(), src.dirs[i].y(), src.dirs[i].z());
       source += line + src.files[i] + "\n";
     }
+    if (!lit)
+      throw rf::Error(lp, "", "every image of the capture is black: nothing was recorded (look at the exposure, or the files)");
     rf::json doc = rf::set_to_json(set);
     doc["producer"] = rf::producer(tool.name(), tool.args(), {lp});
     // the images first, the set (what makes the folder a dense set) last
