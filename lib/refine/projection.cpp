@@ -6,8 +6,8 @@
 
 namespace rf {
 
-Projection projection_error(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, double ii, double rel_tol) {
-  Projection p;
+ProjectionResult projection_error(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, double ii, double rel_tol) {
+  ProjectionResult p;
   if (!(ii > 0)) return p;  // a black image is reproduced by anything
   std::vector<int> keep;
   for (int k = 0; k < G.rows(); ++k)

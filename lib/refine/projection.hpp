@@ -5,7 +5,7 @@
 
 namespace rf {
 
-struct Projection {
+struct ProjectionResult {
   double error = 0;   // ||I_i - sum_k mu_k I_k||^2 (>= 0)
   int rank = 0;       // dimension of the neighbours' span that was used
 };
@@ -19,6 +19,6 @@ struct Projection {
 // P * 2^-53 for P pixel values (summed in double from exact float products); the kept eigenvalues are at least
 // rel_tol, so the result is within about (k + 1) * P * 2^-53 / rel_tol * ii of the exact projection error of the
 // given images, and 0 when I_i lies in the span to that accuracy.
-Projection projection_error(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, double ii, double rel_tol = 1e-10);
+ProjectionResult projection_error(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, double ii, double rel_tol = 1e-10);
 
 }  // namespace rf

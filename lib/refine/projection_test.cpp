@@ -13,7 +13,7 @@ double exact_error(const Eigen::MatrixXd& A, const Eigen::VectorXd& x) {
   const Eigen::VectorXd mu = A.colPivHouseholderQr().solve(x);
   return (x - A * mu).squaredNorm();
 }
-Projection from_pixels(const Eigen::MatrixXd& A, const Eigen::VectorXd& x) {
+ProjectionResult from_pixels(const Eigen::MatrixXd& A, const Eigen::VectorXd& x) {
   return projection_error(A.transpose() * A, A.transpose() * x, x.squaredNorm());
 }
 
@@ -25,7 +25,7 @@ Eigen::MatrixXd random(int p, int k, unsigned seed) {
 TEST(Projection, MatchesQrOnGenericImages) {
   const Eigen::MatrixXd A = random(3000, 6, 1);
   const Eigen::VectorXd x = random(3000, 1, 2).col(0);
-  const Projection p = from_pixels(A, x);
+  const ProjectionResult p = from_pixels(A, x);
   EXPECT_EQ(p.rank, 6);
   EXPECT_NEAR(p.error, exact_error(A, x), 1e-9 * x.squaredNorm());
 }
@@ -43,7 +43,7 @@ TEST(Projection, RepeatedAndDependentNeighbours) {
   A.col(4) = A.col(1);                        // a neighbour repeated twice
   A.col(3) = 0.5 * A.col(0) + 0.25 * A.col(2);  // linearly dependent
   const Eigen::VectorXd x = random(2000, 1, 5).col(0);
-  const Projection p = from_pixels(A, x);
+  const ProjectionResult p = from_pixels(A, x);
   EXPECT_EQ(p.rank, 3);
   EXPECT_NEAR(p.error, exact_error(A.leftCols(3), x), 1e-9 * x.squaredNorm());
 }
@@ -64,7 +64,7 @@ TEST(Projection, ScalesMillionsApart) {
   A.col(0) *= 1e6;
   A.col(2) *= 1e-6;
   const Eigen::VectorXd x = 1e3 * random(2000, 1, 9).col(0);
-  const Projection p = from_pixels(A, x);
+  const ProjectionResult p = from_pixels(A, x);
   EXPECT_EQ(p.rank, 4);
   EXPECT_NEAR(p.error, exact_error(A, x), 1e-8 * x.squaredNorm());
   const Eigen::VectorXd y = 1e-6 * A.col(0) + 1e6 * A.col(2);  // in the span, terms of equal weight
