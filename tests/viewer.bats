@@ -10,7 +10,8 @@ chrome() {
     --user-data-dir="$(mktemp -d -p "$BATS_FILE_TMPDIR")" --virtual-time-budget=20000 "$@" 2>/dev/null
 }
 # the page's status line (JSON) for a query string
-status_of() { chrome --dump-dom "http://127.0.0.1:$(cat "$BATS_FILE_TMPDIR/port")/index.html?$1" | grep -o '<pre id="status">.*</pre>' | sed 's/<[^>]*>//g'; }
+status_of() { chrome --dump-dom "http://127.0.0.1:$(cat "$BATS_FILE_TMPDIR/port")/index.html?$1" | grep -o '<pre id="status"[^>]*>.*</pre>' | sed 's/<[^>]*>//g'; }
+dom_of() { chrome --dump-dom "http://127.0.0.1:$(cat "$BATS_FILE_TMPDIR/port")/index.html?$1"; }
 shot() { chrome --window-size=400,300 --screenshot="$2" "http://127.0.0.1:$(cat "$BATS_FILE_TMPDIR/port")/index.html?$1&scale=1" >/dev/null; }
 
 setup_file() {
@@ -61,6 +62,22 @@ setup() {
   # and the light matters: another direction gives another picture
   shot "theta=20&phi=300&exposure=1" other.png
   jq -e '.max > 20' <<<"$(png-diff other.png relit.png 1 0 0)"
+}
+
+@test "viewer: it opens at the report's exposure (to-png --auto 99.5 of relight's picture), says what is on screen, hides its state" {
+  dom=$(dom_of "theta=52&phi=110")
+  st=$(grep -o '<pre id="status"[^>]*>.*</pre>' <<<"$dom" | sed 's/<[^>]*>//g')
+  jq -e '.ready and .auto == true' <<<"$st"
+  relight s/adaptive/iter/002/tri.json --images s/adaptive/images --sequence-deg 52,110,110,1 --out-dir . -q
+  auto=$(to-png frame_0000.exr --auto 99.5 -o auto.png)
+  # the same sum in double rounded to float32, the same percentile; to-png prints 6 significant digits
+  close "$(jq .exposure <<<"$st")" "$auto" 1e-5
+  # the state is there for tests but out of sight; the caption says what is shown
+  [[ "$dom" == *'<pre id="status" hidden="">'* ]]
+  [[ "$dom" == *"The adaptive field ($(jq '.directions | length' s/adaptive/iter/002/set.json) images) lit by a point light at θ 52.0°, φ 110.0°; exposure "*" stops (auto: the 99.5th percentile at white)"* ]]
+  # ?debug shows it; a given exposure is kept as given
+  [[ "$(dom_of "theta=52&phi=110&exposure=1.5&debug")" == *'<pre id="status">'* ]]
+  jq -e '.exposure == 1.5 and .auto == false' <<<"$(status_of "theta=52&phi=110&exposure=1.5")"
 }
 
 @test "viewer: an environment map turned 75 degrees: the page's k is the weights tool's, the picture relight's" {

@@ -4,7 +4,8 @@
 // around its azimuth (Eq. 12-13); an environment map sums L * solid angle * lambda over its texels above the
 // horizon (Eq. 4). The GPU then forms I = sum_i k_i I_i per pixel and tone-maps it like to-png.
 // URL parameters (all optional): field, mode=point|map, theta, phi (degrees), map, rotate (degrees),
-// exposure (stops), scale (display pixels per image pixel), drag=U,V (a test: press the sky there),
+// exposure (stops; default: the 99.5th percentile of the first picture at white, as the report's auto exposure),
+// scale (display pixels per image pixel), drag=U,V (a test: press the sky there), debug (show the status line),
 // bench=N (render N frames, for timing from outside: headless Chromium's virtual time stops performance.now).
 'use strict';
 
@@ -12,7 +13,8 @@ const q = new URLSearchParams(location.search);
 const $ = (id) => document.getElementById(id);
 const state = {
   field: 0, mode: q.get('mode') || 'point', theta: +(q.get('theta') ?? 35), phi: +(q.get('phi') ?? 30),
-  map: 0, rotate: +(q.get('rotate') ?? 0), exposure: +(q.get('exposure') ?? 0), scale: +(q.get('scale') ?? 6),
+  map: 0, rotate: +(q.get('rotate') ?? 0), exposure: q.has('exposure') ? +q.get('exposure') : null, scale: +(q.get('scale') ?? 6),
+  auto: false,  // the exposure was chosen by autoExposure
 };
 
 // --- geometry (frame: z up, x at phi = 0) ---------------------------------------------------------------------
@@ -93,6 +95,24 @@ function weightsFor(f) {
   return k;
 }
 
+// The stops that put the 99.5th percentile of the picture's largest channel at white: the picture summed here in
+// double (as relight does) and measured as to-png --auto 99.5 measures it (lib/image/png.cpp auto_exposure).
+function autoExposure(f, k) {
+  const w = view.width, h = view.height, n = f.dirs.length, peak = new Float64Array(w * h);
+  for (let p = 0; p < w * h; ++p) {
+    let r = 0, g = 0, b = 0;
+    for (let v = 0; v < n; ++v) {
+      if (k[3 * v] === 0 && k[3 * v + 1] === 0 && k[3 * v + 2] === 0) continue;
+      const o = 3 * (v * w * h + p);
+      r += k[3 * v] * f.pixels[o], g += k[3 * v + 1] * f.pixels[o + 1], b += k[3 * v + 2] * f.pixels[o + 2];
+    }
+    peak[p] = Math.max(Math.fround(r), Math.fround(g), Math.fround(b));  // relight writes float32
+  }
+  peak.sort();
+  const v = peak[Math.min(peak.length - 1, Math.floor(0.995 * peak.length))];
+  return v > 0 ? -Math.log2(v) : 0;
+}
+
 // --- WebGL 2 ---------------------------------------------------------------------------------------------------
 const VS = `#version 300 es
 in vec2 p; void main() { gl_Position = vec4(p, 0.0, 1.0); }`;
@@ -153,6 +173,12 @@ function uploadAtlas(f) {
 function render() {
   const f = fields[state.field];
   const k = weightsFor(f);
+  if (state.exposure === null || state.auto === 'now') {
+    state.exposure = autoExposure(f, k);
+    state.auto = true;
+    $('exposure').value = state.exposure;
+    $('exposure-v').textContent = state.exposure.toFixed(1);
+  }
   const terms = [];
   for (let v = 0; v < f.dirs.length; ++v)
     if (k[3 * v] !== 0 || k[3 * v + 1] !== 0 || k[3 * v + 2] !== 0) terms.push(k[3 * v], k[3 * v + 1], k[3 * v + 2], v);
@@ -179,8 +205,12 @@ function render() {
   for (let i = 0; i < terms.length; i += 4) byId[f.ids[terms[i + 3]]] = [terms[i], terms[i + 1], terms[i + 2]];
   $('light-v').textContent = state.mode === 'point'
     ? `theta ${state.theta.toFixed(1)}°, phi ${state.phi.toFixed(1)}°` : `${maps[state.map].name}, turned ${state.rotate}°`;
+  const light = state.mode === 'point'
+    ? `a point light at θ ${state.theta.toFixed(1)}°, φ ${state.phi.toFixed(1)}°` : `${maps[state.map].name}, turned ${state.rotate}°`;
+  const ev = `${state.exposure >= 0 ? '+' : ''}${state.exposure.toFixed(1)} stops${state.auto ? ' (auto: the 99.5th percentile at white)' : ''}`;
+  $('caption').textContent = `The ${f.name} field (${f.dirs.length} images) lit by ${light}; exposure ${ev}`;
   $('status').textContent = JSON.stringify({ ready: true, field: f.name, mode: state.mode, theta: state.theta, phi: state.phi,
-    map: maps[state.map]?.name ?? null, rotate: state.rotate, exposure: state.exposure, images: f.dirs.length,
+    map: maps[state.map]?.name ?? null, rotate: state.rotate, exposure: state.exposure, auto: state.auto, images: f.dirs.length,
     terms: terms.length / 4, sum_k: sum, k: byId });
 }
 
@@ -251,13 +281,19 @@ async function main() {
   $('map').value = state.map;
   document.querySelector(`input[value=${state.mode}]`).checked = true;
   $('rotate').value = state.rotate;
-  $('exposure').value = state.exposure;
-  const sync = () => { $('rotate-v').textContent = `${state.rotate}°`; $('exposure-v').textContent = state.exposure; render(); };
+  if (q.has('debug')) $('status').hidden = false;
+  const sync = () => {
+    $('rotate-v').textContent = `${state.rotate}°`;
+    render();
+    $('exposure').value = state.exposure;
+    $('exposure-v').textContent = state.exposure.toFixed(1);
+  };
   $('field').onchange = (e) => { state.field = +e.target.value; sync(); };
   $('map').onchange = (e) => { state.map = +e.target.value; state.mode = 'map'; document.querySelector('input[value=map]').checked = true; sync(); };
   document.querySelectorAll('input[name=mode]').forEach((r) => { r.onchange = (e) => { state.mode = e.target.value; sync(); }; });
   $('rotate').oninput = (e) => { state.rotate = +e.target.value; sync(); };
-  $('exposure').oninput = (e) => { state.exposure = +e.target.value; sync(); };
+  $('exposure').oninput = (e) => { state.exposure = +e.target.value; state.auto = false; sync(); };
+  $('auto').onclick = () => { state.auto = 'now'; sync(); };
   $('sky').addEventListener('pointerdown', skyDrag);
   $('sky').addEventListener('pointermove', skyDrag);
   sync();
@@ -271,4 +307,7 @@ async function main() {
   }
 }
 
-main().catch((e) => { $('status').textContent = JSON.stringify({ ready: false, error: String(e.message || e) }); });
+main().catch((e) => {
+  $('status').textContent = JSON.stringify({ ready: false, error: String(e.message || e) });
+  $('caption').textContent = `The viewer could not start: ${e.message || e}`;
+});
