@@ -5,6 +5,7 @@
 #   make demo     an adaptive session on the virtual rig against a fixed pattern of the same count
 #   make report   an HTML page of a session's plots and renders (SESSION=dir; default the demo's)
 #   make view     the live relighting viewer for a session, in the browser (SESSION=dir, PORT=8000)
+#   make install  binaries, man pages, schemas, pipelines and their data under PREFIX (/usr/local), DESTDIR honoured
 #   make clean
 SHELL := bash
 .SHELLFLAGS := -euo pipefail -c
@@ -12,11 +13,22 @@ SHELL := bash
 .SUFFIXES:
 .SECONDARY:
 
-VERSION := 0.1.0
+# The version: the release, and the commit it was built from (-dirty: with changes not committed), in --version and
+# in every manifest's producer record. Only the two objects that print it are rebuilt when it changes.
+BASE_VERSION := 0.1.0
+GIT_REV := $(shell git -C '$(CURDIR)' rev-parse --short HEAD 2>/dev/null)
+VERSION := $(BASE_VERSION)$(if $(GIT_REV),+g$(GIT_REV)$(shell git -C '$(CURDIR)' diff --quiet HEAD -- 2>/dev/null || echo -dirty))
+$(shell mkdir -p build && { [ "$$(cat build/version 2>/dev/null)" = '$(VERSION)' ] || echo '$(VERSION)' > build/version; })
+NPROC := $(shell nproc 2>/dev/null || echo 2)
+# a plain `make` builds on every core; test, demo, report, view and bench build so too, then run one step at a time
+ifeq ($(MAKECMDGOALS),)
+MAKEFLAGS += -j$(NPROC)
+endif
 PKGS := OpenEXR eigen3 qhullcpp qhull_r nlohmann_json libjpeg libpng libgphoto2 pugixml libusb-1.0 libtiff-4 libola
 CXX ?= g++
-# what the code needs (kept when CXXFLAGS is given on the command line), then the user's flags
-WERROR ?= -Werror
+# what the code needs (kept when CXXFLAGS is given on the command line), then the user's flags; warnings are errors
+# in CI (.ci/run sets WERROR=-Werror), not for a user building with another compiler
+WERROR ?=
 RF_CXXFLAGS := -std=c++17 -Wall -Wextra $(WERROR) -fopenmp -ffp-contract=off -fno-math-errno -MMD -MP
 CXXFLAGS ?= -O2
 # make SANITIZE=address,undefined: AddressSanitizer and UndefinedBehaviorSanitizer, every finding fatal
@@ -24,7 +36,9 @@ ifneq ($(SANITIZE),)
 RF_CXXFLAGS += -fsanitize=$(SANITIZE) -fno-sanitize-recover=all -fno-omit-frame-pointer -g
 endif
 PKG_CFLAGS = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags $(PKGS)))
-CPPFLAGS += -Ilib $(PKG_CFLAGS) -DRF_VERSION='"$(VERSION)"'
+CPPFLAGS += -Ilib $(PKG_CFLAGS)
+build/lib/core/tool.o build/lib/core/manifest.o: CPPFLAGS += -DRF_VERSION='"$(VERSION)"'
+build/lib/core/tool.o build/lib/core/manifest.o: build/version
 LDLIBS += $(shell pkg-config --libs $(PKGS)) -fopenmp
 
 LIB_SRCS := $(filter-out %_test.cpp,$(wildcard lib/*/*.cpp))
@@ -74,9 +88,11 @@ deps:
 
 # test and demo first make sure the machine has what they need, then build in a sub-make.
 test: deps
+	$(MAKE) --no-print-directory -j$(NPROC) test-build
 	$(MAKE) --no-print-directory test-run
 
-test-run: all build/unit-tests build/make-test-exr build/png-diff build/exr-rel
+test-build: all build/unit-tests build/make-test-exr build/png-diff build/exr-rel
+test-run: test-build
 	build/unit-tests --gtest_brief=1
 	bats --formatter tap tests tools | tee build/bats.tap | grep -v '^ok ' || true
 	@tests/bats-summary build/bats.tap
@@ -157,21 +173,45 @@ bench-quick: deps
 # make demo [SESSION=dir] [CAMERA=...]: the demo's session (default demo-session); report and view read it too
 SESSION ?= demo-session
 demo: deps
-	$(MAKE) --no-print-directory all
+	$(MAKE) --no-print-directory -j$(NPROC) all
 	$(MAKE) --no-print-directory -f pipelines/demo.mk SESSION=$(SESSION) $(if $(CAMERA),CAMERA=$(CAMERA)) summary
 
 # make report [SESSION=dir]: one HTML page with the plots and renders of a session (default: the demo's)
 report: deps
-	$(MAKE) --no-print-directory all
+	$(MAKE) --no-print-directory -j$(NPROC) all
 	$(MAKE) --no-print-directory -f pipelines/report.mk SESSION=$(SESSION)
 
 # make view [SESSION=dir] [PORT=8000]: the live relighting viewer in the browser, served on 127.0.0.1
 view: deps
-	$(MAKE) --no-print-directory all
+	$(MAKE) --no-print-directory -j$(NPROC) all
 	$(MAKE) --no-print-directory -f pipelines/view.mk SESSION=$(SESSION) $(if $(PORT),PORT=$(PORT))
+
+# man pages: one per tool from its --help and --version (help2man), and rf(7) for the session folder and pipelines
+MANS := $(addprefix build/man/,$(addsuffix .1,$(TOOLS)))
+build/man/%.1: bin/% build/version
+	@mkdir -p $(@D)
+	help2man --no-info --no-discard-stderr --version-string='$(VERSION)' --source=rf \
+	  --name="$$($< --help | head -1 | sed 's/\.$$//')" -o $@.tmp $< && mv $@.tmp $@
+man: $(MANS)
+
+# make install [PREFIX=/usr/local] [DESTDIR=]: the tools in PREFIX/bin; their data in PREFIX/share/rf laid out as in
+# the source tree (schemas/, pipelines/, the viewer's page, the default maps and rig in tests/data/), with bin a link
+# to PREFIX/bin, so a tool finds its schemas and the pipelines their tools wherever PREFIX is.
+PREFIX ?= /usr/local
+DATADIR := $(PREFIX)/share/rf
+INSTALL_DATA := $(wildcard schemas/*.json) $(filter-out %~,$(wildcard pipelines/* pipelines/plots/*)) \
+  $(wildcard tools/view-export/web/*) $(wildcard tests/data/envmaps/*) tests/data/rig.json $(wildcard tests/data/fixtures/*)
+install: all man
+	install -d '$(DESTDIR)$(PREFIX)/bin' '$(DESTDIR)$(PREFIX)/share/man/man1' '$(DESTDIR)$(PREFIX)/share/man/man7'
+	install -m 755 $(BINS) '$(DESTDIR)$(PREFIX)/bin/'
+	install -m 644 $(MANS) '$(DESTDIR)$(PREFIX)/share/man/man1/'
+	install -m 644 pipelines/rf.7 '$(DESTDIR)$(PREFIX)/share/man/man7/'
+	for f in $(filter-out pipelines/plots pipelines/rf.7,$(INSTALL_DATA)); do \
+	  install -D -m $$([ -x "$$f" ] && echo 755 || echo 644) "$$f" '$(DESTDIR)$(DATADIR)/'"$$f"; done
+	ln -sfn ../../bin '$(DESTDIR)$(DATADIR)/bin'
 
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-run sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
+.PHONY: all deps test test-build test-run man install sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

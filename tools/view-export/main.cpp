@@ -109,7 +109,9 @@ int main(int argc, char** argv) {
                              {"exr", file + ".exr"}});
       inputs.push_back(m);
     }
-    const std::string web = rf::exe_dir() + "/../tools/view-export/web";
+    // the page: beside the source tree's bin/, or where make install put it
+    std::string web = rf::exe_dir() + "/../tools/view-export/web";
+    if (!rf::file_exists(web + "/index.html")) web = rf::exe_dir() + "/../share/rf/tools/view-export/web";
     for (const char* f : {"index.html", "viewer.js"}) copy_file(web + "/" + f, out_dir + "/" + f);
     doc["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     rf::write_manifest(out_dir + "/view.json", doc, "view");
