@@ -166,14 +166,27 @@ void gphoto_download(const std::string& camera, const std::string& camera_path, 
   download(s, folder, name, dest);
 }
 
-Shot gphoto_shoot(const std::string& camera, const ShotRequest& req) {
+std::string exposure_label(double t) {
+  char b[32];
+  const double inv = 1 / t;
+  if (t < 1 && std::abs(inv - std::round(inv)) < 1e-6 * inv) std::snprintf(b, sizeof b, "1/%.0f", std::round(inv));
+  else std::snprintf(b, sizeof b, "%g", t);
+  return b;
+}
+
+bool flicker_safe(double t) {
+  const double k = t / 0.02;
+  return std::abs(k - std::round(k)) < 1e-6 && std::round(k) >= 1;
+}
+
+std::vector<GphotoFrame> gphoto_bracket(const std::string& camera, const std::vector<double>& exposures_s,
+                                        const std::string& out_dir, int first_frame) {
   Session s(camera);
-  Shot shot;
-  shot.lit_dir = req.dir;
-  for (size_t k = 0; k < req.exposures_s.size(); ++k) {
+  std::vector<GphotoFrame> frames;
+  for (size_t k = 0; k < exposures_s.size(); ++k) {
     CameraWidget* w = nullptr;
-    std::string label = exposure_label(req.exposures_s[k]);
-    double t = req.exposures_s[k];
+    std::string label = exposure_label(exposures_s[k]);
+    double t = exposures_s[k];
     if (gp_camera_get_single_config(s.cam(), "shutterspeed", &w, s.ctx()) >= GP_OK) {
       std::vector<std::string> choices;
       for (int i = 0; i < gp_widget_count_choices(w); ++i) {
@@ -181,7 +194,7 @@ Shot gphoto_shoot(const std::string& camera, const ShotRequest& req) {
         gp_widget_get_choice(w, i, &c);
         choices.push_back(c);
       }
-      const int best = nearest_shutter(choices, req.exposures_s[k]);
+      const int best = nearest_shutter(choices, exposures_s[k]);
       if (best < 0) {
         gp_widget_free(w);
         throw Error(camera, "shutterspeed", "offers no shutter speed in seconds");
@@ -191,19 +204,19 @@ Shot gphoto_shoot(const std::string& camera, const ShotRequest& req) {
       s.check(retry_busy([&] { return gp_camera_set_single_config(s.cam(), "shutterspeed", w, s.ctx()); }, 5, 200),
               "cannot set the shutter speed " + label);
       gp_widget_free(w);
-      if (std::abs(t / req.exposures_s[k] - 1) > 0.01)
-        std::fprintf(stderr, "hdr-shoot: %s: %g s is not offered; took %s\n", camera.c_str(), req.exposures_s[k], label.c_str());
+      if (std::abs(t / exposures_s[k] - 1) > 0.01)
+        std::fprintf(stderr, "hdr-shoot: %s: %g s is not offered; took %s\n", camera.c_str(), exposures_s[k], label.c_str());
     }
     CameraFilePath path;
     s.check(retry_busy([&] { return gp_camera_capture(s.cam(), GP_CAPTURE_IMAGE, &path, s.ctx()); }, 5, 200),
             "cannot capture");
     std::string name = path.name;
     const auto dot = name.find_last_of('.');
-    const std::string dest = req.out_dir + "/frame-" + std::to_string(req.first_frame + k) + (dot == std::string::npos ? "" : name.substr(dot));
+    const std::string dest = out_dir + "/frame-" + std::to_string(first_frame + k) + (dot == std::string::npos ? "" : name.substr(dot));
     download(s, path.folder, path.name, dest);
-    shot.frames.push_back({dest, t, label});
+    frames.push_back({dest, t, label});
   }
-  return shot;
+  return frames;
 }
 
 }  // namespace rf

@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "rig/shoot.hpp"
 
 namespace rf {
 
@@ -29,7 +28,19 @@ int retry_busy(const std::function<int()>& fn, int tries, int delay_ms);
 std::vector<std::string> gphoto_list(const std::string& camera, const std::string& folder);
 // Copies FOLDER/NAME from the camera to `dest` (atomically).
 void gphoto_download(const std::string& camera, const std::string& camera_path, const std::string& dest);
-// For each exposure: set the shutter speed nearest to it (the label set is recorded), capture, download.
-Shot gphoto_shoot(const std::string& camera, const ShotRequest& req);
+// The camera's own name for an exposure: "1/50" when 1/t is a whole number, else seconds ("0.3", "2").
+std::string exposure_label(double t_s);
+// Exposures that are not whole multiples of 20 ms let 50 Hz flicker (100 Hz in the light) into the bracket.
+bool flicker_safe(double t_s);
+
+struct GphotoFrame {
+  std::string file;
+  double exposure_s;  // as the camera took it (its nearest shutter speed)
+  std::string label;  // the shutter speed set
+};
+// For each exposure: set the shutter speed nearest to it (the label set is recorded), capture, download to
+// <out_dir>/frame-<k><the camera's extension>, k counting from first_frame.
+std::vector<GphotoFrame> gphoto_bracket(const std::string& camera, const std::vector<double>& exposures_s,
+                                        const std::string& out_dir, int first_frame);
 
 }  // namespace rf

@@ -17,19 +17,6 @@
 
 namespace rf {
 
-std::string exposure_label(double t) {
-  char b[32];
-  const double inv = 1 / t;
-  if (t < 1 && std::abs(inv - std::round(inv)) < 1e-6 * inv) std::snprintf(b, sizeof b, "1/%.0f", std::round(inv));
-  else std::snprintf(b, sizeof b, "%g", t);
-  return b;
-}
-
-bool flicker_safe(double t) {
-  const double k = t / 0.02;
-  return std::abs(k - std::round(k)) < 1e-6 && std::round(k) >= 1;
-}
-
 namespace {
 
 std::string frame_path(const ShotRequest& r, size_t k) {
@@ -106,6 +93,14 @@ Image fisheye_as_left(const std::string& rig_path, const std::string& state_path
   const Stage stage = hidden_stage();
   const LitHead lit = lit_head(stage, rig_path, state_path);
   return fisheye_photo(stage, lit.stage_head, lit.state.pan_deg, lit.state.tilt_deg, size);
+}
+
+Shot gphoto_shoot(const std::string& camera, const ShotRequest& req) {
+  Shot shot;
+  shot.lit_dir = req.dir;
+  for (const GphotoFrame& f : gphoto_bracket(camera, req.exposures_s, req.out_dir, req.first_frame))
+    shot.frames.push_back({f.file, f.exposure_s, f.label});
+  return shot;
 }
 
 Shot shoot(const std::string& camera, const ShotRequest& req) {

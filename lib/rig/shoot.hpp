@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rig/camera.hpp"
+#include "rig/gphoto.hpp"
 #include "sphere/direction.hpp"
 
 namespace rf {
@@ -42,12 +43,9 @@ struct Shot {
   int source_id = -1;
 };
 
-// The camera's own name for an exposure: "1/50" when 1/t is a whole number, else seconds ("0.3", "2").
-std::string exposure_label(double t_s);
-// Exposures that are not whole multiples of 20 ms let 50 Hz flicker (100 Hz in the light) into the bracket.
-bool flicker_safe(double t_s);
-
 Shot shoot(const std::string& camera, const ShotRequest& req);
+// The real camera (gphoto2[:MODEL@PORT]): the bracket through libgphoto2 (gphoto.hpp), the direction as asked.
+Shot gphoto_shoot(const std::string& camera, const ShotRequest& req);
 
 // An exec camera's one picture: CMD runs with `env` and RF_OUT = `out` in its environment; a non-zero exit, or no
 // file at `out` ("wrote no frame"), is an error naming CMD and `what` ("for the frame of 1/50 s"), with nothing left at `out`.
