@@ -37,10 +37,14 @@ RF_CXXFLAGS += -fsanitize=$(SANITIZE) -fno-sanitize-recover=all -fno-omit-frame-
 endif
 PKG_CFLAGS = $(patsubst -I%,-isystem %,$(shell pkg-config --cflags $(PKGS)))
 CPPFLAGS += -Ilib $(PKG_CFLAGS)
-build/lib/core/tool.o build/lib/core/manifest.o: CPPFLAGS += -DRF_VERSION='"$(VERSION)"'
-build/lib/core/tool.o build/lib/core/manifest.o: build/version
+build/lib/cli/tool.o build/lib/core/manifest.o: CPPFLAGS += -DRF_VERSION='"$(VERSION)"'
+build/lib/cli/tool.o build/lib/core/manifest.o: build/version
 LDLIBS += $(shell pkg-config --libs $(PKGS)) -fopenmp
 
+# The library's rooms, lowest first: a room includes only rooms before it (rooms joined by | are side by side and
+# include neither the other: the virtual rig and the real devices). cli (CLI11, the tool frame) is for tools only.
+# tests/layers.bats checks every #include against this line.
+LAYERS := core image sphere mesh light field hdr refine sim|device calib capture cli
 LIB_SRCS := $(filter-out %_test.cpp,$(wildcard lib/*/*.cpp))
 TEST_SRCS := $(wildcard lib/*/*_test.cpp)
 TOOLS := $(notdir $(wildcard tools/*))
@@ -61,7 +65,7 @@ bin/%: build/tools/%/main.o $(LIB)
 	@mkdir -p $(@D)
 	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
-build/lib/core/core_test.o build/lib/rig/fixture_test.o: CPPFLAGS += -DRF_SOURCE_DIR='"$(CURDIR)"'
+build/lib/core/core_test.o build/lib/device/fixture_test.o: CPPFLAGS += -DRF_SOURCE_DIR='"$(CURDIR)"'
 build/unit-tests: $(TEST_SRCS:%.cpp=build/%.o) $(LIB)
 	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS) -lgtest -lgtest_main -pthread
 
@@ -112,7 +116,7 @@ sanitize: deps
 # the small corpus in tests/fuzz/corpus; new inputs it finds go to build/fuzz/corpus, a crash to build/fuzz/crash-*
 FUZZ_SECONDS ?= 300
 FUZZ_FLAGS := -std=c++17 -O1 -g -fno-sanitize-recover=all -ffp-contract=off
-FUZZ_OBJS := $(patsubst %.cpp,build/fuzz/%.o,$(filter-out lib/core/tool.cpp,$(LIB_SRCS)))
+FUZZ_OBJS := $(patsubst %.cpp,build/fuzz/%.o,$(filter-out lib/cli/tool.cpp,$(LIB_SRCS)))
 build/fuzz/%.o: %.cpp
 	@mkdir -p $(@D)
 	clang++ $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link,address,undefined $(CPPFLAGS) -c $< -o $@
@@ -210,8 +214,11 @@ install: all man
 	  install -D -m $$([ -x "$$f" ] && echo 755 || echo 644) "$$f" '$(DESTDIR)$(DATADIR)/'"$$f"; done
 	ln -sfn ../../bin '$(DESTDIR)$(DATADIR)/bin'
 
+print-layers:
+	@echo '$(LAYERS)'
+
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-build test-run man install sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
+.PHONY: all deps test test-build test-run man install print-layers sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

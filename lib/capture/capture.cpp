@@ -19,10 +19,10 @@
 #include "core/progress.hpp"
 #include "hdr/bracket.hpp"
 #include "image/exr.hpp"
-#include "rig/aim.hpp"
-#include "rig/gphoto.hpp"
-#include "rig/plan.hpp"
-#include "rig/shoot.hpp"
+#include "calib/aim.hpp"
+#include "device/gphoto.hpp"
+#include "capture/plan.hpp"
+#include "capture/shoot.hpp"
 #include "sphere/direction_set.hpp"
 
 namespace rf {

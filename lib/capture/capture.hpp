@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "rig/camera.hpp"
+#include "sim/camera.hpp"
 
 namespace rf {
 

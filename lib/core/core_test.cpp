@@ -11,7 +11,7 @@
 #include "core/files.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 
 namespace rf {
 namespace {

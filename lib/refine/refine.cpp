@@ -7,7 +7,7 @@
 #include <set>
 
 #include "core/error.hpp"
-#include "core/tool.hpp"
+#include "core/threads.hpp"
 #include "field/analysis_cache.hpp"
 #include "refine/leave_one_out.hpp"
 #include "refine/projection.hpp"

@@ -13,7 +13,7 @@
 #include "hdr/bracket.hpp"
 #include "image/exr.hpp"
 #include "mesh/triangulation_io.hpp"
-#include "rig/replay.hpp"
+#include "capture/replay.hpp"
 #include "sphere/direction_set.hpp"
 
 namespace {

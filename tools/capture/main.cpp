@@ -4,7 +4,7 @@
 
 #include "capture/capture.hpp"
 #include "core/error.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 
 int main(int argc, char** argv) {
   rf::Tool tool("capture", "Capture a direction set on the rig: aim, settle, bracket and merge each direction still missing.");

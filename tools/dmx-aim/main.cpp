@@ -7,8 +7,8 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
-#include "rig/aim.hpp"
+#include "cli/tool.hpp"
+#include "calib/aim.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {

@@ -1,6 +1,6 @@
 // fixed-pattern: N light directions on the upper hemisphere from charges at equilibrium (paper section 7).
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "sphere/direction_set.hpp"
 #include "sphere/fixed_pattern.hpp"
 

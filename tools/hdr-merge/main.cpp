@@ -4,7 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "hdr/bracket.hpp"
 
 int main(int argc, char** argv) {

@@ -5,9 +5,9 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
-#include "rig/gphoto.hpp"
-#include "rig/shoot.hpp"
+#include "cli/tool.hpp"
+#include "device/gphoto.hpp"
+#include "capture/shoot.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {

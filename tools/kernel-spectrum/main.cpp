@@ -4,9 +4,9 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "light/target.hpp"
-#include "rig/spectrum.hpp"
+#include "light/spectrum.hpp"
 
 int main(int argc, char** argv) {
   rf::Tool tool("kernel-spectrum", "Power spectrum of a light's intensity along phi, with v10%/v50% and d10%/d50%.");

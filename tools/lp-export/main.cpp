@@ -2,8 +2,8 @@
 // capture manifest, the directions actually lit (a replay camera's nearest recorded ones) and its image files.
 #include "core/files.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
-#include "rig/replay.hpp"
+#include "cli/tool.hpp"
+#include "capture/replay.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {

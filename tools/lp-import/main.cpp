@@ -7,8 +7,8 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
-#include "rig/replay.hpp"
+#include "cli/tool.hpp"
+#include "capture/replay.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {

@@ -11,12 +11,12 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "capture/capture.hpp"
-#include "rig/aim.hpp"
-#include "rig/calibration.hpp"
-#include "rig/shoot.hpp"
-#include "rig/stage.hpp"
+#include "calib/aim.hpp"
+#include "calib/calibration.hpp"
+#include "capture/shoot.hpp"
+#include "sim/stage.hpp"
 
 int main(int argc, char** argv) {
   rf::Tool tool("rig-calibrate", "Calibrate the rig (section 5.2): fish-eye photographs of the spots -> calibration.json.");

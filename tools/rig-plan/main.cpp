@@ -4,8 +4,8 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
-#include "rig/plan.hpp"
+#include "cli/tool.hpp"
+#include "capture/plan.hpp"
 #include "sphere/direction_set.hpp"
 
 

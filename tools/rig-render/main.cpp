@@ -9,9 +9,9 @@
 #include "core/files.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
-#include "core/tool.hpp"
-#include "rig/scene.hpp"
-#include "rig/shoot.hpp"
+#include "cli/tool.hpp"
+#include "sim/scene.hpp"
+#include "capture/shoot.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {

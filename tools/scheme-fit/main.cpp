@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "field/field.hpp"
 #include "light/rbf.hpp"
 #include "mesh/triangulation_io.hpp"

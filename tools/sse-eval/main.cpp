@@ -8,7 +8,7 @@
 #include "core/error.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "field/field.hpp"
 #include "light/interpolation.hpp"
 #include "light/rbf.hpp"

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "image/png.hpp"
 #include "image/tiff.hpp"
 

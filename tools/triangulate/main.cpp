@@ -1,7 +1,7 @@
 // triangulate: the hemispherical hull of a direction set and a guardian below the horizon (paper Appendix A).
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "sphere/direction_set.hpp"
 

@@ -7,11 +7,11 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "field/field.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "refine/two_level.hpp"
-#include "rig/kernel.hpp"
+#include "light/kernel.hpp"
 
 int main(int argc, char** argv) {
   rf::Tool tool("two-level", "Two-level reflectance fields: choose the directions to record with the wide kernel, "

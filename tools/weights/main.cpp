@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "core/tool.hpp"
+#include "cli/tool.hpp"
 #include "image/exr.hpp"
 #include "light/rbf.hpp"
 #include "light/target.hpp"
