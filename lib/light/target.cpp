@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "sphere/lens.hpp"
 
 namespace rf {
 
@@ -19,7 +20,7 @@ int texel_parts(const Image& map, const MapLight& how, int x, int y, TexelPart p
   const double W = map.width, H = map.height;
   switch (how.projection) {
     case Projection::latlong: {
-      const double phi = M_PI - 2 * M_PI * (x + 0.5) / W;
+      const double phi = latlong_phi(x + 0.5, W);
       const double dphi = 2 * M_PI / W;
       const double t0 = M_PI * y / H, t1 = M_PI * (y + 1) / H;
       const double c0 = std::cos(t0), c1 = std::cos(t1);
@@ -33,22 +34,19 @@ int texel_parts(const Image& map, const MapLight& how, int x, int y, TexelPart p
     }
     case Projection::angular: {
       const double u = 2 * (x + 0.5) / W - 1, v = 1 - 2 * (y + 0.5) / H;
-      const double r = std::hypot(u, v);
-      if (r > 1) return 0;
-      const double a = M_PI * r;
-      const double s = r > 0 ? std::sin(a) / r : M_PI;
-      parts[0] = {Vec3(std::cos(a), -u * s, v * s), M_PI * s * (2 / W) * (2 / H)};
+      if (std::hypot(u, v) > 1) return 0;
+      double s;
+      const Vec3 d = angular_dir(u, v, &s);
+      parts[0] = {d, M_PI * s * (2 / W) * (2 / H)};
       return 1;
     }
     case Projection::fisheye: {
       const double cx = how.lens.cx >= 0 ? how.lens.cx : W / 2, cy = how.lens.cy >= 0 ? how.lens.cy : H / 2;
       const double R = how.lens.radius > 0 ? how.lens.radius : std::min(W, H) / 2;
       const double u = (x + 0.5 - cx) / R, v = (cy - (y + 0.5)) / R;
-      const double rho = std::hypot(u, v);
-      if (rho > 2) return 0;  // beyond 180 degrees from the zenith: not a direction
-      const double theta = M_PI / 2 * rho;
-      const double s = rho > 0 ? std::sin(theta) / rho : M_PI / 2;
-      parts[0] = {Vec3(-u * s, v * s, std::cos(theta)), s * (M_PI / 2) / (R * R)};
+      if (std::hypot(u, v) > 2) return 0;  // beyond 180 degrees from the zenith: not a direction
+      const FisheyeRay ray = fisheye_ray(u, v);
+      parts[0] = {ray.dir, ray.sin_ratio * (M_PI / 2) / (R * R)};
       return 1;
     }
   }

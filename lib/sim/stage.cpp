@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sphere/lens.hpp"
+
 namespace rf {
 
 Stage hidden_stage() {
@@ -98,10 +100,9 @@ Image fisheye_photo(const Stage& s, int head, double pan_deg, double tilt_deg, i
       const Vec3 d = std::cos(a) * b + std::sin(a) * (std::cos(az) * e1 + std::sin(az) * e2);
       Vec3 q;
       if (!hit_cloth(s, h.position, d, &q)) { all = false; break; }
-      const Vec3 w = q.normalized();
-      const double theta = std::acos(std::clamp(w.z(), -1.0, 1.0)), rho = theta / (M_PI / 2);
-      const double sn = rho > 0 ? std::sin(theta) / rho : M_PI / 2;
-      const double px = -w.x() / sn * R + C, py = C - w.y() / sn * R;
+      double u, v;
+      fisheye_uv(q.normalized(), &u, &v);
+      const double px = u * R + C, py = C - v * R;
       bx0 = std::min(bx0, px), bx1 = std::max(bx1, px), by0 = std::min(by0, py), by1 = std::max(by1, py);
     }
     if (all) {
@@ -116,12 +117,9 @@ Image fisheye_photo(const Stage& s, int head, double pan_deg, double tilt_deg, i
       for (int sy = 0; sy < kSub; ++sy)
         for (int sx = 0; sx < kSub; ++sx) {
           const double u = (x + (sx + 0.5) / kSub - C) / R, v = (C - (y + (sy + 0.5) / kSub)) / R;
-          const double rho = std::hypot(u, v);
-          if (rho > rho_max) continue;  // the image circle
-          const double theta = M_PI / 2 * rho, sn = rho > 0 ? std::sin(theta) / rho : M_PI / 2;
-          const Vec3 w(-u * sn, v * sn, std::cos(theta));
+          if (std::hypot(u, v) > rho_max) continue;  // the image circle
           Vec3 q;
-          if (hit_cloth(s, Vec3::Zero(), w, &q)) sum += cloth_radiance(s, h, b, q);
+          if (hit_cloth(s, Vec3::Zero(), fisheye_ray(u, v).dir, &q)) sum += cloth_radiance(s, h, b, q);
         }
       float* px = img.at(x, y);
       px[0] = px[1] = px[2] = static_cast<float>(sum / (kSub * kSub));
