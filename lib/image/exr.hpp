@@ -1,21 +1,12 @@
 // OpenEXR images as linear float RGB. Reads half or float R,G,B (or a single Y channel);
 // writes half or float. Uses OpenEXR's own thread pool.
 #pragma once
-#include <map>
 #include <string>
 #include <utility>
-#include <vector>
+
+#include "image/image.hpp"
 
 namespace rf {
-
-struct Image {
-  int width = 0, height = 0;
-  std::vector<float> rgb;  // width*height*3, row-major, top row first, interleaved R,G,B
-  // String attributes stored in the EXR header under "rf:<key>": what the image shows (direction, kernel, scene).
-  std::map<std::string, std::string> attrs;
-  const float* at(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
-  float* at(int x, int y) { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
-};
 
 enum class PixelFormat { half, float32 };
 

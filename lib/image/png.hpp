@@ -5,15 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "image/exr.hpp"
+#include "image/image.hpp"
 
 namespace rf {
-
-// 8-bit RGB codes (PNG or JPEG frames, tone-mapped output).
-struct Image8 {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgb;  // width*height*3, top row first
-};
 
 float linear_to_srgb(float v);  // v in [0, 1]
 // code = round(255 * srgb(clamp(linear * 2^exposure_stops, 0, 1)))
