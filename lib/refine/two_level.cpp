@@ -64,15 +64,50 @@ std::array<double, 3> pixel_sums(const Image& img) {
   return s;
 }
 
-std::array<double, 3> wide_scale(const Triangulation& tri, int i, const std::vector<std::array<double, 3>>& narrow,
-                                 const Image& wide) {
+namespace {
+std::array<double, 3> scale_from_sums(const Triangulation& tri, int i, const std::vector<std::array<double, 3>>& narrow,
+                                      const std::array<double, 3>& w) {
   std::array<double, 3> mean = narrow[i];
   for (int k : tri.one_rings[i])
     for (int c = 0; c < 3; ++c) mean[c] += narrow[k][c];
   const double count = 1.0 + tri.one_rings[i].size();
-  const std::array<double, 3> w = pixel_sums(wide);
   std::array<double, 3> s;
   for (int c = 0; c < 3; ++c) s[c] = w[c] > 0 ? mean[c] / count / w[c] : 1.0;
+  return s;
+}
+}  // namespace
+
+std::array<double, 3> wide_scale(const Triangulation& tri, int i, const std::vector<std::array<double, 3>>& narrow,
+                                 const Image& wide) {
+  return scale_from_sums(tri, i, narrow, pixel_sums(wide));
+}
+
+WideScale parse_wide_scale(const std::string& name) {
+  if (name == "local") return WideScale::local;
+  if (name == "global") return WideScale::global;
+  if (name == "none") return WideScale::none;
+  throw Error("", "scale", "is \"" + name + "\"; expected local, global or none");
+}
+
+std::vector<std::array<double, 3>> two_level_scales(const Triangulation& tri,
+                                                    const std::vector<std::array<double, 3>>& narrow_sums,
+                                                    const std::vector<std::array<double, 3>>& wide_sums,
+                                                    const std::vector<char>& is_wide, WideScale mode) {
+  const size_t n = is_wide.size();
+  std::vector<std::array<double, 3>> local(n, {1, 1, 1});
+  std::array<double, 3> num{0, 0, 0}, den{0, 0, 0};
+  for (size_t i = 0; i < n; ++i) {
+    if (!is_wide[i]) continue;
+    local[i] = scale_from_sums(tri, static_cast<int>(i), narrow_sums, wide_sums[i]);
+    for (int c = 0; c < 3; ++c) num[c] += local[i][c] * wide_sums[i][c], den[c] += wide_sums[i][c];
+  }
+  if (mode == WideScale::local) return local;
+  std::array<double, 3> one{1, 1, 1};
+  if (mode == WideScale::global)
+    for (int c = 0; c < 3; ++c) one[c] = den[c] > 0 ? num[c] / den[c] : 1;
+  std::vector<std::array<double, 3>> s(n, {1, 1, 1});
+  for (size_t i = 0; i < n; ++i)
+    if (is_wide[i]) s[i] = one;
   return s;
 }
 

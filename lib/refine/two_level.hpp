@@ -1,6 +1,8 @@
 // Two-level reflectance fields (paper section 9) and their general case (section 10.1): which directions to
 // record again with the wide kernel, and how to scale those images into the narrow field.
 #pragma once
+#include <array>
+#include <string>
 #include <vector>
 
 #include "image/exr.hpp"
@@ -8,7 +10,6 @@
 #include "sphere/direction_set.hpp"
 
 namespace rf {
-
 
 // The paper's rule: the vertices of S_0 (iteration 0 in `set`) whose angle to every one-ring neighbour exceeds
 // the threshold (9 degrees in the paper), to record again with the wide kernel.
@@ -35,5 +36,20 @@ std::array<double, 3> wide_scale(const Triangulation& tri, int i, const std::vec
                                  const Image& wide);
 
 std::array<double, 3> pixel_sums(const Image& img);
+
+// How the wide images are scaled into the narrow field (two-level combine --scale).
+enum class WideScale {
+  local,   // per image, wide_scale: follows the field's local brightness (the paper's)
+  global,  // one factor for all: the sum over the wide images of their local factor times their pixel sum, over
+           // the sum of their pixel sums (the kernels' brightness ratio, what a real rig needs)
+  none,
+};
+WideScale parse_wide_scale(const std::string& name);  // local, global, none
+// Per vertex, the factor of its wide image (is_wide), {1, 1, 1} for the others. wide_sums: per vertex, the
+// per-channel pixel sums of its wide image (read only where is_wide).
+std::vector<std::array<double, 3>> two_level_scales(const Triangulation& tri,
+                                                    const std::vector<std::array<double, 3>>& narrow_sums,
+                                                    const std::vector<std::array<double, 3>>& wide_sums,
+                                                    const std::vector<char>& is_wide, WideScale mode);
 
 }  // namespace rf

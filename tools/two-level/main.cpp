@@ -90,26 +90,21 @@ int main(int argc, char** argv) {
     rf::DirectionSet combined = set;
     rf::json scales = rf::json::array();
     std::vector<rf::Image> wides(set.ids.size());
-    std::vector<std::array<double, 3>> local(set.ids.size(), {1, 1, 1});
-    std::array<double, 3> num{0, 0, 0}, den{0, 0, 0};  // global: sum of the local numerators over the denominators
+    std::vector<std::array<double, 3>> wide_sums(set.ids.size(), {0, 0, 0});
     for (size_t i = 0; i < set.ids.size(); ++i) {
       if (!is_wide[i]) continue;
       const std::string p = rf::image_path(wide_images, set.ids[i]);
       wides[i] = rf::read_field_image(p);
       if (wides[i].width != narrow[0].width || wides[i].height != narrow[0].height)
         throw rf::Error(p, "", "differs in size from the narrow images");
-      local[i] = rf::wide_scale(tri, static_cast<int>(i), sums, wides[i]);
-      const auto w = rf::pixel_sums(wides[i]);
-      for (int c = 0; c < 3; ++c) num[c] += local[i][c] * w[c], den[c] += w[c];
+      wide_sums[i] = rf::pixel_sums(wides[i]);
     }
+    const auto factor = rf::two_level_scales(tri, sums, wide_sums, is_wide, rf::parse_wide_scale(scale_mode));
     for (size_t i = 0; i < set.ids.size(); ++i) {
       rf::Image img = narrow[i];
       if (is_wide[i]) {
         rf::Image w = std::move(wides[i]);
-        std::array<double, 3> s = local[i];
-        if (scale_mode == "none") s = {1, 1, 1};
-        if (scale_mode == "global")
-          for (int c = 0; c < 3; ++c) s[c] = den[c] > 0 ? num[c] / den[c] : 1;
+        const std::array<double, 3>& s = factor[i];
         for (size_t k = 0; k < w.rgb.size(); ++k) w.rgb[k] = static_cast<float>(w.rgb[k] * s[k % 3]);
         img = std::move(w);
         scales.push_back({{"id", set.ids[i]}, {"scale", s}});
