@@ -32,7 +32,6 @@ Image weighted_sum(const std::vector<WeightedImage>& all_terms, int threads,
     if (t.k[0] != 0 || t.k[1] != 0 || t.k[2] != 0) terms.push_back(t);
   if (terms.empty()) throw Error("", "weights", "all weights are zero: the light does not reach the field");
   threads = std::max(1, threads);
-  set_exr_threads(0);  // parallel over files, not within one
   Image first = read_field_image(terms[0].path);
   std::vector<double> acc(first.rgb.size(), 0.0);
   Image out;

@@ -24,7 +24,8 @@ struct WeightedImage {
 
 // I = sum_i k_i I_i per channel, accumulated in double in list order (so the result does not depend on the number
 // of threads). Images are read `threads` at a time in parallel and dropped once added: peak memory is the
-// accumulator plus `threads` images. Terms with k = 0 are not read.
+// accumulator plus `threads` images. Terms with k = 0 are not read. (The caller chooses OpenEXR's own pool: with
+// files read in parallel, set_exr_threads(0) keeps each read on its thread.)
 Image weighted_sum(const std::vector<WeightedImage>& terms, int threads,
                    const std::function<void(size_t done, size_t total)>& progress = {});
 

@@ -113,7 +113,6 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     Image like = read_field_image(first);
     like.rgb.clear();
     const int threads = thread_count();
-    set_exr_threads(0);
     for (size_t s = 0; s < list.size(); s += threads) {
       std::vector<std::future<Image>> jobs;
       std::vector<char> hits(threads, 0);

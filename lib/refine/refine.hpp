@@ -78,7 +78,8 @@ struct RefineResult {
   int images_read = 0, images_from_cache = 0;
 };
 
-// `previous_total` and `previous_plateau_count`: from the previous iteration's errors (negative: none).
+// `previous_total` and `previous_plateau_count`: from the previous iteration's errors (negative: none). Images are
+// read in parallel, one per thread: the caller sets OpenEXR's own pool (set_exr_threads(0) keeps each read on its thread).
 RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
                     const InnerProducts& cache, InnerProducts& inner_out, double previous_total,
                     int previous_plateau_count);

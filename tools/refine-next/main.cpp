@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   tool.app.add_option("--roi", roi_v, "X,Y,W,H region analysed")->delimiter(',')->expected(4);
   tool.app.add_option("--box", opt.box, "average k x k boxes first")->capture_default_str()->check(CLI::Range(1, 64));
   return tool.run(argc, argv, [&] {
+    rf::set_exr_threads(0);  // the library reads files in parallel, each on one thread
     opt.min_radius_rad = min_radius_deg * M_PI / 180;
     opt.measure = rf::parse_error_measure(measure);
     opt.scheme = rf::parse_scheme(scheme);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   tool.app.add_flag("--half", half, "write half floats (default: float)");
   tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
+    rf::set_exr_threads(0);  // the library reads files in parallel, each on one thread
     const int threads = rf::thread_count();
     const auto format = half ? rf::PixelFormat::half : rf::PixelFormat::float32;
     std::string kind;
