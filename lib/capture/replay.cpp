@@ -273,6 +273,36 @@ std::vector<int> draw_reference(const DenseSource& s, double fraction, unsigned 
   return ref;
 }
 
+SourceSplit split_source(const DenseSource& src, double fraction, unsigned seed, const std::string& where) {
+  std::vector<char> held(src.ids.size(), 0);
+  for (int k : draw_reference(src, fraction, seed)) held[k] = 1;
+  SourceSplit out;
+  for (size_t k = 0; k < src.ids.size(); ++k) {
+    DirectionSet& s = held[k] ? out.reference : out.pool;
+    s.ids.push_back(held[k] ? static_cast<int>(s.ids.size()) : src.ids[k]);
+    s.dirs.push_back(src.dirs[k]), s.kernels.push_back(src.kernel), s.inserted.push_back(0);
+    s.source_ids.push_back(src.ids[k]);
+  }
+  if (out.pool.ids.size() < 3)
+    throw Error(where, "", "leaves " + std::to_string(out.pool.ids.size()) + " directions for the field; use a smaller --ref-fraction");
+  return out;
+}
+
+Snapped snap_set(const DenseSource& src, const DirectionSet& request, const std::vector<char>& allowed, const std::string& where) {
+  Snapped r{request};
+  DirectionSet& set = r.set;
+  const std::vector<int> k = answer_requests(src, set, allowed, where);
+  set.source_ids.resize(set.ids.size()), set.requested.resize(set.ids.size());
+  for (size_t i = 0; i < set.ids.size(); ++i)
+    set.requested[i] = set.dirs[i], set.dirs[i] = src.dirs[k[i]], set.source_ids[i] = src.ids[k[i]];
+  r.spacing_rad = source_spacing_rad(src);
+  for (size_t i = 0; i < set.ids.size(); ++i) {
+    const double off = angle_between(set.requested[i], set.dirs[i]);
+    r.far += off > r.spacing_rad, r.worst_rad = std::max(r.worst_rad, off);
+  }
+  return r;
+}
+
 double source_spacing_rad(const DenseSource& s) {
   if (s.dirs.size() < 2) return 0;
   std::vector<double> nn;

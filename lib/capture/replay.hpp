@@ -58,6 +58,20 @@ std::vector<char> pool_mask(const DenseSource& s, const DirectionSet& pool, cons
 // A held-out reference: round(fraction * size) entries drawn at random (seeded; the same seed, the same draw), in
 // the source's order. The rest is the pool the field may be captured from.
 std::vector<int> draw_reference(const DenseSource& s, double fraction, unsigned seed);
+// The draw as two sets whose directions name their source_id: the pool (ids: the source's) and the reference (ids
+// 0, 1, ...). Refused when fewer than 3 directions are left for the field.
+struct SourceSplit {
+  DirectionSet pool, reference;
+};
+SourceSplit split_source(const DenseSource& s, double fraction, unsigned seed, const std::string& where);
+// The set as the camera will light it: each direction moved onto the source direction that answers it
+// (answer_requests), the request kept beside it. far: how many moved farther than the source's spacing.
+struct Snapped {
+  DirectionSet set;
+  int far = 0;
+  double worst_rad = 0, spacing_rad = 0;
+};
+Snapped snap_set(const DenseSource& s, const DirectionSet& request, const std::vector<char>& allowed, const std::string& where);
 // The source's own spacing: the median angle from an entry to its nearest neighbour (0 for one entry).
 double source_spacing_rad(const DenseSource& s);
 // The recorded image: OpenEXR as it is; 16-bit PNG and TIFF linear (0-65535 for 0-1); 8-bit JPEG and PNG decoded

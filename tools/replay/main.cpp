@@ -47,17 +47,8 @@ int main(int argc, char** argv) {
     const rf::DenseSource src = rf::open_dense_source(source, &notes, strict);
     for (const auto& n : notes) std::fprintf(stderr, "%s: %s\n", tool.name().c_str(), n.c_str());
     if (split->parsed()) {
-      const std::vector<int> ref = rf::draw_reference(src, fraction, seed);
-      std::vector<char> held(src.ids.size(), 0);
-      for (int k : ref) held[k] = 1;
-      rf::DirectionSet pool, reference;
-      for (size_t k = 0; k < src.ids.size(); ++k) {
-        rf::DirectionSet& s = held[k] ? reference : pool;
-        s.ids.push_back(held[k] ? static_cast<int>(s.ids.size()) : src.ids[k]);
-        s.dirs.push_back(src.dirs[k]), s.kernels.push_back(src.kernel), s.inserted.push_back(0);
-        s.source_ids.push_back(src.ids[k]);
-      }
-      if (pool.ids.size() < 3) throw rf::Error(source, "", "leaves " + std::to_string(pool.ids.size()) + " directions for the field; use a smaller --ref-fraction");
+      const rf::SourceSplit sp = rf::split_source(src, fraction, seed, source);
+      const rf::DirectionSet &pool = sp.pool, &reference = sp.reference;
       const rf::json split_doc{{"source", source}, {"ref_fraction", fraction}, {"seed", seed},
                                {"pool", pool.ids.size()}, {"reference", reference.ids.size()}};
       rf::json pool_doc = rf::set_to_json(pool), ref_doc = rf::set_to_json(reference);
@@ -68,25 +59,15 @@ int main(int argc, char** argv) {
     }
     if (set_path.empty()) throw CLI::RequiredError("--set");
     rf::json set_doc;
-    rf::DirectionSet set = rf::read_set(set_path, &set_doc);
+    const rf::DirectionSet set = rf::read_set(set_path, &set_doc);
     if (snap->parsed()) {
       std::vector<char> allowed;
       if (!pool_path.empty()) allowed = rf::pool_mask(src, rf::read_set(pool_path), pool_path);
-      const std::vector<int> k = rf::answer_requests(src, set, allowed, set_path);
-      set.source_ids.resize(set.ids.size()), set.requested.resize(set.ids.size());
-      for (size_t i = 0; i < set.ids.size(); ++i)
-        set.requested[i] = set.dirs[i], set.dirs[i] = src.dirs[k[i]], set.source_ids[i] = src.ids[k[i]];
-      const double spacing = rf::source_spacing_rad(src);
-      int far = 0;
-      double worst = 0;
-      for (size_t i = 0; i < set.ids.size(); ++i) {
-        const double off = rf::angle_between(set.requested[i], set.dirs[i]);
-        far += off > spacing, worst = std::max(worst, off);
-      }
-      if (far)
+      const rf::Snapped sn = rf::snap_set(src, set, allowed, set_path);
+      if (sn.far)
         std::fprintf(stderr, "replay: %s: %d of %zu requests moved farther than the source's spacing (%.2f degrees), up "
-                             "to %.2f degrees\n", source.c_str(), far, set.ids.size(), spacing * 180 / M_PI, worst * 180 / M_PI);
-      rf::json doc = rf::set_to_json(set);
+                             "to %.2f degrees\n", source.c_str(), sn.far, set.ids.size(), sn.spacing_rad * 180 / M_PI, sn.worst_rad * 180 / M_PI);
+      rf::json doc = rf::set_to_json(sn.set);
       for (const char* key : {"pattern", "refinement", "stopped"})
         if (set_doc.contains(key)) doc[key] = set_doc[key];
       std::vector<std::string> inputs{source, set_path};
