@@ -308,4 +308,34 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   return r;
 }
 
+json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure) {
+  json dirs = json::array(), tris = json::array(), ins = json::array(), skip = json::array();
+  for (size_t i = 0; i < tri.ids.size(); ++i) {
+    json d{{"id", tri.ids[i]}, {"error", r.error[i]}, {"norm2", r.norm2[i]}};
+    if (!r.predicted_by.empty()) {  // leave-one-out: the directions and weights that predicted this one
+      json from = json::array(), lambda = json::array();
+      for (int c = 0; c < 3; ++c)
+        if (r.predicted_by[i].v[c] >= 0) from.push_back(tri.ids[r.predicted_by[i].v[c]]), lambda.push_back(r.predicted_by[i].w[c]);
+      d["predicted_from"] = from, d["lambda"] = lambda;
+    }
+    dirs.push_back(d);
+  }
+  for (size_t t = 0; t < tri.tris.size(); ++t)
+    tris.push_back({{"ids", {tri.ids[tri.tris[t][0]], tri.ids[tri.tris[t][1]], tri.ids[tri.tris[t][2]]}},
+                    {"error", r.tri_error[t]}, {"relative", r.tri_relative[t]},
+                    {"circumradius_rad", tri.circumradius_rad[t]}});
+  for (const auto& x : r.inserted) {
+    json e{{"id", x.id}, {"theta_rad", theta_of(x.dir)}, {"phi_rad", phi_of(x.dir)}, {"triangle", x.triangle_ids},
+           {"triangle_error", x.triangle_error}, {"circumradius_rad", x.circumradius_rad}, {"rank", x.rank}, {"note", x.note}};
+    if (x.source_id >= 0)  // from a pool: the source direction, and how far the circumcentre is
+      e["source_id"] = x.source_id, e["circumcentre_angle_rad"] = angle_between(x.requested, x.dir);
+    ins.push_back(e);
+  }
+  for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});
+  return json{{"schema", schema_id("errors")}, {"error", error_measure_name(measure)}, {"directions", dirs},
+              {"triangles", tris}, {"inserted", ins}, {"skipped", skip}, {"total_error", r.total_error},
+              {"total_norm2", r.total_norm2}, {"plateau_count", r.plateau_count},
+              {"stop", r.stop.empty() ? json(nullptr) : json(r.stop)}};
+}
+
 }  // namespace rf

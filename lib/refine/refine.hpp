@@ -84,4 +84,8 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
                     const InnerProducts& cache, InnerProducts& inner_out, double previous_total,
                     int previous_plateau_count);
 
+// The analysis as errors.json holds it (rf/errors/1) but for set, triangulation, iteration and producer: each
+// direction's error (and, for leave-one-out, what predicted it), each triangle's, the insertions and the skips.
+json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure);
+
 }  // namespace rf

@@ -135,36 +135,8 @@ int main(int argc, char** argv) {
     const rf::RefineResult r = rf::with_file(set_path, [&] {
       return rf::refine(set, tri, opt, cache, inner, prev_total, prev_plateau);
     });
-    rf::json dirs = rf::json::array(), tris = rf::json::array(), ins = rf::json::array(), skip = rf::json::array();
-    for (size_t i = 0; i < tri.ids.size(); ++i) {
-      rf::json d{{"id", tri.ids[i]}, {"error", r.error[i]}, {"norm2", r.norm2[i]}};
-      if (!r.predicted_by.empty()) {  // leave-one-out: the directions and weights that predicted this one
-        rf::json from = rf::json::array(), lambda = rf::json::array();
-        for (int c = 0; c < 3; ++c)
-          if (r.predicted_by[i].v[c] >= 0) from.push_back(tri.ids[r.predicted_by[i].v[c]]), lambda.push_back(r.predicted_by[i].w[c]);
-        d["predicted_from"] = from, d["lambda"] = lambda;
-      }
-      dirs.push_back(d);
-    }
-    for (size_t t = 0; t < tri.tris.size(); ++t)
-      tris.push_back({{"ids", {tri.ids[tri.tris[t][0]], tri.ids[tri.tris[t][1]], tri.ids[tri.tris[t][2]]}},
-                      {"error", r.tri_error[t]}, {"relative", r.tri_relative[t]},
-                      {"circumradius_rad", tri.circumradius_rad[t]}});
-    for (const auto& x : r.inserted)
-      ins.push_back({{"id", x.id}, {"theta_rad", rf::theta_of(x.dir)}, {"phi_rad", rf::phi_of(x.dir)},
-                     {"triangle", x.triangle_ids}, {"triangle_error", x.triangle_error},
-                     {"circumradius_rad", x.circumradius_rad}, {"rank", x.rank}, {"note", x.note}});
-    for (size_t k = 0; k < r.inserted.size(); ++k) {
-      if (r.inserted[k].source_id < 0) continue;  // from a pool: the source direction, and how far the circumcentre is
-      ins[k]["source_id"] = r.inserted[k].source_id;
-      ins[k]["circumcentre_angle_rad"] = rf::angle_between(r.inserted[k].requested, r.inserted[k].dir);
-    }
-    for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});
-    rf::json errors{{"schema", rf::schema_id("errors")}, {"set", set_path}, {"triangulation", tri_path},
-                    {"iteration", set.iteration}, {"error", rf::error_measure_name(opt.measure)},
-                    {"directions", dirs}, {"triangles", tris}, {"inserted", ins},
-                    {"skipped", skip}, {"total_error", r.total_error}, {"total_norm2", r.total_norm2},
-                    {"plateau_count", r.plateau_count}, {"stop", r.stop.empty() ? rf::json(nullptr) : rf::json(r.stop)}};
+    rf::json errors = rf::errors_to_json(r, tri, opt.measure);
+    errors["set"] = set_path, errors["triangulation"] = tri_path, errors["iteration"] = set.iteration;
     errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     // all three or none: errors and inner products first, the next set (the make target) last
     std::vector<std::pair<std::string, std::string>> files{{errors_path, rf::manifest_text(errors_path, errors, "errors")}};
