@@ -25,6 +25,7 @@ MAPS="city studio sunset"
 ROTS="0 45 90 135 180 225 270 315"
 ENVMAPS=$ROOT/tests/data/envmaps
 mkdir -p "$OUT" "$W"
+. "$ROOT/tests/bench/relit-truth.sh"
 CSV=$OUT/adaptive.csv
 echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean" > "$CSV"
 
@@ -39,7 +40,7 @@ evaluate() {  # scene tri images -> "point env_geo env_mean"
   for m in $MAPS; do for r in $ROTS; do
     "$B/weights" "$T" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$X/w.json"
     "$B/relight" "$X/w.json" --images "$I" -q -o "$X/r.exr"
-    es="$es $("$B/sse-eval" --render "$X/r.exr" --against "$R/env-$m-$r.exr" | jq .relative_sse)"
+    es="$es $("$B/sse-eval" --render "$X/r.exr" --against "$R/env/env-$m-$r.exr" | jq .relative_sse)"
   done; done
   rm -rf "$X"
   echo "$p $(tr ' ' '\n' <<<"$es" | awk 'NF { l += log($1); s += $1; n++ } END { printf "%.6g %.6g", exp(l / n), s / n }')"
@@ -51,16 +52,10 @@ stats() {  # values on stdin -> "mean min max"
 for scene in $SCENES; do
   R=$W/ref-$scene-$RES
   if [ ! -e "$R/done" ]; then
-    rm -rf "$R"; mkdir -p "$R/images" "$R/env/images"
+    rm -rf "$R"; mkdir -p "$R/images"
     "$B/fixed-pattern" -n "$REF_N" --seed 1000 -o "$R/set.json"
     "$B/rig-render" --scene "$scene" --set "$R/set.json" --out-dir "$R/images" --width "$RES" --height "$RES" -q
-    "$B/fixed-pattern" -n "$ENV_REF_N" --seed 1001 -o "$R/env/set.json"
-    "$B/rig-render" --scene "$scene" --set "$R/env/set.json" --out-dir "$R/env/images" --width "$RES" --height "$RES" -q
-    "$B/triangulate" "$R/env/set.json" -o "$R/env/tri.json"
-    for m in $MAPS; do for r in $ROTS; do
-      "$B/weights" "$R/env/tri.json" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$R/w.json"
-      "$B/relight" "$R/w.json" --images "$R/env/images" -q -o "$R/env-$m-$r.exr"
-    done; done
+    relit_truth "$R/env" "$scene" "$RES" "$ENV_REF_N" 1001
     touch "$R/done"
   fi
   : > "$W/closest.txt"

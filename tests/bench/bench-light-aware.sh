@@ -22,7 +22,7 @@ in_light() {  # scene map tri images -> relative SSE against the dense reference
   X=$(mktemp -d "$W/la.XXXXXX")
   "$B/weights" "$3" --map "$ENVMAPS/$2.exr" -q -o "$X/w.json"
   "$B/relight" "$X/w.json" --images "$4" -q -o "$X/r.exr"
-  "$B/sse-eval" --render "$X/r.exr" --against "$W/ref-$1-$RES/env-$2-0.exr" | jq .relative_sse
+  "$B/sse-eval" --render "$X/r.exr" --against "$W/ref-$1-$RES/env/env-$2-0.exr" | jq .relative_sse
   rm -rf "$X"
 }
 stats() { awk '{ s += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%.3g [%.3g, %.3g]", s / NR, lo, hi }'; }

@@ -29,6 +29,7 @@ ROTS="0 45 90 135 180 225 270 315"
 ENVMAPS=$ROOT/tests/data/envmaps
 FRACTION=0.3334  # SOURCE_N / 3 held out
 mkdir -p "$OUT" "$W"
+. "$ROOT/tests/bench/relit-truth.sh"
 CSV=$OUT/replay.csv
 echo "method,seed,n,point_relative_sse,env_geomean,point_at_request,env_at_request,wall_s,cpu_s,max_rss_mb" > "$CSV"
 
@@ -40,17 +41,7 @@ if [ ! -e "$SRC/done" ]; then
   touch "$SRC/done"
 fi
 T=$W/truth-$SCENE-$RES
-if [ ! -e "$T/done" ]; then
-  rm -rf "$T"; mkdir -p "$T/images"
-  "$B/fixed-pattern" -n "$ENV_REF_N" --seed 1001 -o "$T/set.json"
-  "$B/rig-render" --scene "$SCENE" --set "$T/set.json" --out-dir "$T/images" --width "$RES" --height "$RES" -q
-  "$B/triangulate" "$T/set.json" -o "$T/tri.json"
-  for m in $MAPS; do for r in $ROTS; do
-    "$B/weights" "$T/tri.json" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$T/w.json"
-    "$B/relight" "$T/w.json" --images "$T/images" -q -o "$T/env-$m-$r.exr"
-  done; done
-  touch "$T/done"
-fi
+relit_truth "$T" "$SCENE" "$RES" "$ENV_REF_N" 1001
 
 # point and environment error of a field: set images ref -> "point env"
 evaluate() {
