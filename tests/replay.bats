@@ -8,6 +8,11 @@ LP="$ROOT/tests/data/rti/loewenkopf/dirs.lp"
 @test "replay: no arguments prints usage and exits 2; --help exits 0" {
   run --separate-stderr replay
   [ "$status" -eq 2 ]
+  # what only the mode makes required is a usage error too
+  run --separate-stderr replay --set x.json
+  [ "$status" -eq 2 ] && [ "$stderr" = "replay: SOURCE is required (see replay --help)" ]
+  run --separate-stderr replay "$LP"
+  [ "$status" -eq 2 ] && [ "$stderr" = "replay: --set is required (see replay --help)" ]
   run replay --help
   [ "$status" -eq 0 ]
 }

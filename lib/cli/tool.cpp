@@ -93,6 +93,9 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
   } catch (const UsageError& e) {
     std::cerr << (name_ + ": " + one_line(e.what()) + " (see " + name_ + " --help)\n") << std::flush;
     return 2;
+  } catch (const CLI::ParseError& e) {  // an option that only the body can know is required (a mode's own)
+    std::cerr << (name_ + ": " + one_line(e.what()) + " (see " + name_ + " --help)\n") << std::flush;
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << (name_ + ": " + one_line(e.what()) + "\n") << std::flush;
     return 1;
