@@ -295,25 +295,12 @@ Snapped snap_set(const DenseSource& src, const DirectionSet& request, const std:
   set.source_ids.resize(set.ids.size()), set.requested.resize(set.ids.size());
   for (size_t i = 0; i < set.ids.size(); ++i)
     set.requested[i] = set.dirs[i], set.dirs[i] = src.dirs[k[i]], set.source_ids[i] = src.ids[k[i]];
-  r.spacing_rad = source_spacing_rad(src);
+  r.spacing_rad = median_nearest_angle_rad(src.dirs);
   for (size_t i = 0; i < set.ids.size(); ++i) {
     const double off = angle_between(set.requested[i], set.dirs[i]);
     r.far += off > r.spacing_rad, r.worst_rad = std::max(r.worst_rad, off);
   }
   return r;
-}
-
-double source_spacing_rad(const DenseSource& s) {
-  if (s.dirs.size() < 2) return 0;
-  std::vector<double> nn;
-  for (size_t a = 0; a < s.dirs.size(); ++a) {
-    double best = -2;
-    for (size_t b = 0; b < s.dirs.size(); ++b)
-      if (a != b) best = std::max(best, s.dirs[a].dot(s.dirs[b]));
-    nn.push_back(best);
-  }
-  std::nth_element(nn.begin(), nn.begin() + static_cast<long>(nn.size() / 2), nn.end(), std::greater<double>());
-  return std::acos(std::clamp(nn[nn.size() / 2], -1.0, 1.0));
 }
 
 Image read_source_image(const DenseSource& s, int i) {

@@ -72,8 +72,7 @@ struct Snapped {
   double worst_rad = 0, spacing_rad = 0;
 };
 Snapped snap_set(const DenseSource& s, const DirectionSet& request, const std::vector<char>& allowed, const std::string& where);
-// The source's own spacing: the median angle from an entry to its nearest neighbour (0 for one entry).
-double source_spacing_rad(const DenseSource& s);
+
 // The recorded image: OpenEXR as it is; 16-bit PNG and TIFF linear (0-65535 for 0-1); 8-bit JPEG and PNG decoded
 // to linear through the sRGB curve.
 Image read_source_image(const DenseSource& s, int index);

@@ -68,7 +68,7 @@ TEST(Replay, TheReferenceDrawIsSeededSortedAndOfTheAskedSize) {
 
 TEST(Replay, TheSpacingIsTheMedianNearestNeighbourAngle) {
   const DenseSource s = ring();  // every entry's nearest neighbour is the next on the ring
-  EXPECT_NEAR(source_spacing_rad(s), angle_between(s.dirs[0], s.dirs[1]), 1e-12);
+  EXPECT_NEAR(median_nearest_angle_rad(s.dirs), angle_between(s.dirs[0], s.dirs[1]), 1e-12);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "sphere/direction_set.hpp"
 
 namespace rf {
 
@@ -68,22 +69,6 @@ Eigen::VectorXd RbfModel::loo_errors(const Eigen::MatrixXd& gram) const {
 
 namespace {
 
-double median_nn_angle(const std::vector<Vec3>& dirs) {
-  std::vector<double> nn;
-  for (size_t a = 0; a < dirs.size(); ++a) {
-    double best = -2;
-    for (size_t b = 0; b < dirs.size(); ++b)
-      if (a != b) best = std::max(best, dirs[a].dot(dirs[b]));
-    nn.push_back(std::acos(std::clamp(best, -1.0, 1.0)));
-  }
-  std::sort(nn.begin(), nn.end());
-  return nn[nn.size() / 2];
-}
-
-}  // namespace
-
-namespace {
-
 Eigen::MatrixXd angle_matrix(const std::vector<Vec3>& dirs) {
   const int n = static_cast<int>(dirs.size());
   Eigen::MatrixXd a(n, n);
@@ -93,7 +78,7 @@ Eigen::MatrixXd angle_matrix(const std::vector<Vec3>& dirs) {
 }
 
 RbfFit fit_with(const std::vector<Vec3>& dirs, const Eigen::MatrixXd& angles, const Eigen::MatrixXd& gram) {
-  const double s = median_nn_angle(dirs);
+  const double s = median_nearest_angle_rad(dirs);
   RbfFit fit;
   double best = INFINITY;
   for (int degree : {0, 1})

@@ -1,11 +1,26 @@
 #include "sphere/direction_set.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "core/error.hpp"
 
 namespace rf {
+
+double median_nearest_angle_rad(const std::vector<Vec3>& dirs) {
+  if (dirs.size() < 2) return 0;
+  std::vector<double> nn;  // the largest cosine to another direction, per direction
+  for (size_t a = 0; a < dirs.size(); ++a) {
+    double best = -2;
+    for (size_t b = 0; b < dirs.size(); ++b)
+      if (a != b) best = std::max(best, dirs[a].dot(dirs[b]));
+    nn.push_back(best);
+  }
+  std::nth_element(nn.begin(), nn.begin() + static_cast<long>(nn.size() / 2), nn.end(), std::greater<double>());
+  return std::acos(std::clamp(nn[nn.size() / 2], -1.0, 1.0));
+}
 
 Vec3 parse_direction(const json& j, const std::string& field) {
   if (j.contains("dir")) {

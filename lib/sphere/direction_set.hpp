@@ -28,6 +28,9 @@ struct DirectionSet {
 DirectionSet read_set(const std::string& path, json* doc = nullptr);
 json set_to_json(const DirectionSet& set);
 
+// The median, over the directions, of the angle to the nearest other one: a set's own spacing (0 for fewer than 2).
+double median_nearest_angle_rad(const std::vector<Vec3>& dirs);
+
 // A direction from {"theta_rad", "phi_rad"} or {"dir": [x, y, z]} (unit within 1e-6). `field` names it in errors.
 Vec3 parse_direction(const json& j, const std::string& field);
 

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
     // the field triangulates the set's directions: a request answered from elsewhere is an image placed where it was
     // not lit. Said in one line, with how far, beside the source's own spacing.
     if (moved) {
-      const double spacing = rf::source_spacing_rad(src);
+      const double spacing = rf::median_nearest_angle_rad(src.dirs);
       int far = 0;
       for (const auto& e : imgs) far += e["angle_to_request_rad"].get<double>() > spacing;
       std::fprintf(stderr, "replay: %s: %d of %zu requests were lit from another direction, up to %.2f degrees away (%d "
