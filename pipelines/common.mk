@@ -23,10 +23,13 @@ KERNEL ?= narrow
 # udmx, enttec[:SERIAL]), takes a bracket with RIG_CAMERA (sim: the virtual rig photographs SCENE as the DMX side
 # left it; gphoto2[:MODEL@PORT]; exec:CMD), merges it and divides the brightness out. rig-sim is CAMERA=rig with
 # RIG_CAMERA=sim. The calibration photographs (calibrate.mk) go through the same DMX, with FISHEYE_CAMERA (sim,
-# the virtual rig's fish-eye, or exec:CMD). DRY_RUN=1: the first set planned and aimed, each aim printed, no shutter.
+# the virtual rig's fish-eye, exec:CMD, or gphoto2[:MODEL@PORT], which takes brackets of FISHEYE_EXPOSURES_MS merged
+# with the fish-eye camera's own response; LENS_RADIUS: its circle's radius over the photograph's side). DRY_RUN=1: the first set planned and aimed, each aim printed, no shutter.
 CAMERA ?= sim
 RIG_CAMERA ?= sim
 FISHEYE_CAMERA ?= sim
+FISHEYE_EXPOSURES_MS ?=
+LENS_RADIUS ?= 0.4
 KEEP_ALIVE_S ?= 1
 DRY_RUN ?=
 EXPOSURES_MS ?= 20,80,200,1000
@@ -174,7 +177,8 @@ $(SESSION)/rig/rig.json: $(RIG)
 	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) RIG=$(RIG) $@
 $(SESSION)/calibration.json: $(SESSION)/rig/rig.json
 	$(MAKE) --no-print-directory -f $(RF_ROOT)/pipelines/calibrate.mk SESSION=$(SESSION) RIG=$(RIG) STEP_DEG=$(CAL_STEP_DEG) SIZE=$(CAL_SIZE) \
-	  DMX=$(DMX) KEEP_ALIVE_S=$(KEEP_ALIVE_S) FISHEYE_CAMERA='$(FISHEYE_CAMERA)'
+	  DMX=$(DMX) KEEP_ALIVE_S=$(KEEP_ALIVE_S) FISHEYE_CAMERA='$(FISHEYE_CAMERA)' LENS_RADIUS=$(LENS_RADIUS) \
+	  $(if $(FISHEYE_EXPOSURES_MS),FISHEYE_EXPOSURES_MS=$(FISHEYE_EXPOSURES_MS))
 $(SESSION)/response.json: $(SESSION)/calibration/set.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
 	$(step) bash -c '$(call rig_capture,calibration/set.json,calibration/images) --no-merge && \
 	  $(BIN)/hdr-merge --calibrate calibration/images-shots/*/bracket.json -o response.json'

@@ -46,3 +46,41 @@ load helpers
   assert_one_line_error rig-calibrate wide.exr "must be square"
   [ ! -e c.json ]
 }
+
+@test "calibrate.mk: a fish-eye camera that takes brackets (exec frames, as gphoto2's) gives the virtual fish-eye's table; a re-run retakes only what is missing" {
+  cal() { make -s --no-print-directory -f "$ROOT/pipelines/calibrate.mk" STEP_DEG=45 PAN_DEG=0,315 TILT_DEG=135,225 SIZE=96 "$@"; }
+  cal SESSION=lin
+  # the exec camera photographs the spot where the recorded universe put the head, through an 8-bit sRGB camera
+  export DMXCAM_BIN="$ROOT/bin" DMXCAM_RIG=rig/rig.json DMXCAM_SOURCE="state:$PWD/br/rig-state.json" DMXCAM_LOG="$PWD/frames.log"
+  run --separate-stderr cal SESSION=br FISHEYE_CAMERA="exec:$ROOT/tests/tools/dmx-camera" FISHEYE_EXPOSURES_MS=10,40,200
+  [ "$status" -eq 0 ] || { echo "$stderr"; false; }
+  [ -z "$stderr" ]
+  jq -e '.schema == "rf/response/1"' br/calibration/fisheye/response.json >/dev/null
+  jq -e '.response == "calibration/fisheye/response.json" and (.photos | length) == 48' br/calibration/fisheye/photos.json >/dev/null
+  # every frame taken once: the brackets' frames are the frames the camera was asked for
+  [ "$(wc -l < frames.log)" -eq "$(cat br/calibration/fisheye/*/bracket.json | jq -s 'map(.frames | length) | add')" ]
+  # the same spots lit; each direction within 0.05 degrees of the linear photograph's (the spot's centroid moves
+  # with the 8-bit quantisation of its edge; measured 0.007); the brightness one factor for all (the recovered
+  # response has its own unit) within 3% (the 8-bit steps and the response's fit; measured 1.4%)
+  jq -en --slurpfile a lin/calibration.json --slurpfile b br/calibration.json '[$a[0].table, $b[0].table] | transpose
+    | (map(select(.[0].lit)) | length) as $n | map(select(.[0].lit == .[1].lit)) | length == 48 and $n > 30' >/dev/null
+  jq -en --slurpfile a lin/calibration.json --slurpfile b br/calibration.json '[$a[0].table, $b[0].table] | transpose
+    | map(select(.[0].lit)) | (map((.[0].theta_rad | sin) * (.[1].theta_rad | sin) * ((.[0].phi_rad - .[1].phi_rad) | cos)
+      + (.[0].theta_rad | cos) * (.[1].theta_rad | cos) | [., 1] | min | acos * 57.29577951308232) | max) < 0.05
+      and (map(.[1].brightness / .[0].brightness) | max / min) < 1.03' >/dev/null
+  # killed before photos.json, with one bracket merged but not written and one cut short after its first frame:
+  # the first is merged again, only the second is taken again
+  b=br/calibration/fisheye/h1-p045-t135
+  rm br/calibration/fisheye/photos.json br/calibration/fisheye/h0-p090-t180.exr $b.exr $b/bracket.json $b/frame-[12].png
+  before=$(wc -l < frames.log)
+  run --separate-stderr cal SESSION=br FISHEYE_CAMERA="exec:$ROOT/tests/tools/dmx-camera" FISHEYE_EXPOSURES_MS=10,40,200
+  [ "$status" -eq 0 ] || { echo "$stderr"; false; }
+  [ "$(tail -n +$((before + 1)) frames.log | cut -d' ' -f2 | sort -u)" = right ]
+  [ "$(tail -n +$((before + 1)) frames.log | wc -l)" -eq "$(jq '.frames | length' $b/bracket.json)" ]
+  [ -s br/calibration/fisheye/h0-p090-t180.exr ] && [ -s $b.exr ] && [ -s br/calibration/fisheye/photos.json ]
+  # gphoto2 takes brackets only; the virtual fish-eye none
+  run --separate-stderr rig-calibrate shoot --rig br/rig/rig.json --camera gphoto2 --out-dir x
+  [ "$status" -eq 2 ] && [[ "$stderr" == *"gphoto2 takes brackets: give --exposures-ms"* ]]
+  run --separate-stderr rig-calibrate shoot --rig br/rig/rig.json --exposures-ms 10,40 --out-dir x
+  [ "$status" -eq 2 ] && [[ "$stderr" == *"one linear photograph"* ]]
+}

@@ -33,19 +33,6 @@ void wait_s(double s) {
   if (s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s));
 }
 
-// A bracket already taken: its manifest is valid and every frame it lists is there.
-bool bracket_complete(const std::string& path) {
-  if (!file_exists(path)) return false;
-  try {
-    const Bracket b = read_bracket(path);
-    for (const auto& f : b.frames)
-      if (!file_exists(f.file)) return false;
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 std::string ids_list(const std::vector<int>& ids) {
   std::string s;
   for (size_t k = 0; k < ids.size() && k < 10; ++k) s += (k ? " " : "") + std::to_string(ids[k]);

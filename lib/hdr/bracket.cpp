@@ -4,10 +4,23 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 #include "image/jpeg.hpp"
 #include "image/tiff.hpp"
 
 namespace rf {
+
+bool bracket_complete(const std::string& path) {
+  if (!file_exists(path)) return false;
+  try {
+    const Bracket b = read_bracket(path);
+    for (const auto& f : b.frames)
+      if (!file_exists(f.file)) return false;
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 
 Bracket read_bracket(const std::string& path) {
   Bracket b;

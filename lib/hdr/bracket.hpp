@@ -21,6 +21,8 @@ struct Bracket {
 };
 
 Bracket read_bracket(const std::string& path);
+// A bracket already taken: its manifest is valid and every frame it lists is there.
+bool bracket_complete(const std::string& path);
 // The frame's 8-bit codes: .png or .jpg/.jpeg by the file's name.
 Image8 read_frame(const std::string& path);
 // Linear frames: a 16-bit PNG or TIFF (values 0-1, saturating at 1) or an OpenEXR (nothing saturates).
