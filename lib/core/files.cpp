@@ -126,34 +126,39 @@ void write_atomic(const std::string& path, const std::function<void(const std::s
 
 namespace {
 // The bytes into an existing temporary, every write and the close checked; errors name `path`.
-void write_fd(const std::string& tmp, const std::string& path, const std::string& bytes) {
+void write_fd(const std::string& tmp, const std::string& path, const std::vector<std::string_view>& parts) {
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
   if (fd < 0) throw Error(path, "", "cannot write: " + errno_text());
-  size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t k = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) {
-      const std::string why = k < 0 ? errno_text() : "no progress";
-      ::close(fd);
-      throw Error(path, "", "cannot write: " + why);
+  for (const std::string_view bytes : parts) {
+    size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t k = ::write(fd, bytes.data() + done, bytes.size() - done);
+      if (k < 0 && errno == EINTR) continue;
+      if (k <= 0) {
+        const std::string why = k < 0 ? errno_text() : "no progress";
+        ::close(fd);
+        throw Error(path, "", "cannot write: " + why);
+      }
+      done += static_cast<size_t>(k);
     }
-    done += static_cast<size_t>(k);
   }
   if (::close(fd) != 0) throw Error(path, "", "cannot write: " + errno_text());
 }
-}  // namespace
 
-void write_bytes(const std::string& path, const std::string& bytes) { write_all({{path, bytes}}); }
+// One output: its path and its bytes, in parts (written one after the other, never copied into one string).
+struct Output {
+  const std::string& path;
+  std::vector<std::string_view> parts;
+};
 
-void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
+void write_outputs(const std::vector<Output>& files) {
   std::vector<std::string> tmps;
   auto remove_tmps = [&](size_t from) {
     for (size_t i = from; i < tmps.size(); ++i)
       if (!tmps[i].empty()) remove_temp(tmps[i]);
   };
   try {
-    for (const auto& [path, bytes] : files) {
+    for (const auto& [path, parts] : files) {
       if (path == "-") {
         tmps.emplace_back();
         continue;
@@ -161,7 +166,7 @@ void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
       struct stat st;
       if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw Error(path, "", "is a folder, expected a file");
       tmps.push_back(make_temp(path));
-      write_fd(tmps.back(), path, bytes);
+      write_fd(tmps.back(), path, parts);
       fsync_path(tmps.back(), O_RDWR);
     }
   } catch (...) {
@@ -169,20 +174,32 @@ void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
     throw;
   }
   for (size_t i = 0; i < files.size(); ++i) {
-    if (files[i].first == "-") continue;
-    if (::rename(tmps[i].c_str(), files[i].first.c_str()) != 0) {
+    if (files[i].path == "-") continue;
+    if (::rename(tmps[i].c_str(), files[i].path.c_str()) != 0) {
       const std::string why = errno_text();
       remove_tmps(i);
-      throw Error(files[i].first, "", "cannot rename into place: " + why);
+      throw Error(files[i].path, "", "cannot rename into place: " + why);
     }
     untrack_temp(tmps[i]);
-    fsync_path(parent_dir(files[i].first), O_RDONLY);
+    fsync_path(parent_dir(files[i].path), O_RDONLY);
   }
-  for (const auto& [path, bytes] : files)
+  for (const auto& [path, parts] : files)
     if (path == "-") {
-      std::cout << bytes << std::flush;
+      for (const std::string_view bytes : parts) std::cout << bytes;
+      std::cout << std::flush;
       if (!std::cout) throw Error("-", "", "cannot write to standard output");
     }
+}
+}  // namespace
+
+void write_bytes(const std::string& path, const std::string& bytes) { write_outputs({{path, {bytes}}}); }
+
+void write_parts(const std::string& path, const std::vector<std::string_view>& parts) { write_outputs({{path, parts}}); }
+
+void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<Output> outputs;
+  for (const auto& [path, bytes] : files) outputs.push_back({path, {bytes}});
+  write_outputs(outputs);
 }
 
 void write_text(const std::string& path, const std::string& text) {

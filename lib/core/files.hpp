@@ -2,6 +2,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -19,6 +20,8 @@ void write_atomic(const std::string& path, const std::function<void(const std::s
 // Bytes to a file through write_atomic, every write and the close checked: a full disk is an error naming the file,
 // never a short or empty file in place of the old one. Every output the project encodes itself goes this way.
 void write_bytes(const std::string& path, const std::string& bytes);
+// The same for bytes in parts, written one after the other (a header and a large buffer, with no copy into one).
+void write_parts(const std::string& path, const std::vector<std::string_view>& parts);
 
 // Several outputs of one step, all or none: each (path, bytes) is written to its temporary and fsynced first; only
 // when every one is written are they renamed into place, in the order given (put the step's make target last). A

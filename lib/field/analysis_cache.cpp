@@ -1,10 +1,12 @@
 #include "field/analysis_cache.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -13,9 +15,10 @@ namespace rf {
 
 namespace {
 
-constexpr char kMagic[8] = {'r', 'f', 'c', 'a', 'c', 'h', 'e', '1'};
+constexpr char kMagic[8] = {'r', 'f', 'c', 'a', 'c', 'h', 'e', '2'};
 
-// Fixed-size header in host byte order (a cache is local to the machine that wrote it).
+// Fixed-size header in host byte order (a cache is local to the machine that wrote it), then the kernel's name
+// padded to 4 bytes (so that the floats after it are aligned where the entry is mapped), then the floats.
 struct Header {
   char magic[8];
   uint64_t dev, ino, size;
@@ -23,11 +26,62 @@ struct Header {
   int32_t roi[4], box, source_w, source_h, width, height, kernel_len;
 };
 
+static_assert(sizeof(Header) % 4 == 0, "the floats after the header must be aligned");
+
 bool identity(const std::string& path, Header& h) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) return false;
   h.dev = st.st_dev, h.ino = st.st_ino, h.size = static_cast<uint64_t>(st.st_size);
   h.mtime_ns = static_cast<int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+  return true;
+}
+
+size_t padded(int32_t kernel_len) { return (static_cast<size_t>(kernel_len) + 3) / 4 * 4; }
+
+AnalysisImage owned(Image img, const std::string& kernel) {
+  AnalysisImage a;
+  a.width = img.width, a.height = img.height, a.kernel = kernel;
+  auto held = std::make_shared<std::vector<float>>(std::move(img.rgb));
+  a.pixels = std::shared_ptr<const float>(held, held->data());
+  return a;
+}
+
+std::string kernel_of(const Image& img) {
+  const auto k = img.attrs.find("kernel");
+  return k == img.attrs.end() ? "" : k->second;
+}
+
+AnalysisImage uncached(const std::string& path, const Image* like, const Roi& roi, int box) {
+  const Image source = read_field_image(path, like);
+  return owned(crop_and_box(source, roi, box, path), kernel_of(source));
+}
+
+// The entry mapped, if it is one for `want` and whole; else nothing.
+bool map_entry(const std::string& entry, const Header& want, AnalysisImage* out, Header* got) {
+  const int fd = ::open(entry.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st;
+  void* base = MAP_FAILED;
+  size_t len = 0;
+  if (::fstat(fd, &st) == 0 && static_cast<size_t>(st.st_size) >= sizeof(Header)) {
+    len = static_cast<size_t>(st.st_size);
+    base = ::mmap(nullptr, len, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  }
+  ::close(fd);
+  if (base == MAP_FAILED) return false;
+  std::shared_ptr<void> map(base, [len](void* p) { ::munmap(p, len); });
+  std::memcpy(got, base, sizeof *got);
+  const Header& g = *got;
+  if (std::memcmp(g.magic, kMagic, sizeof kMagic) != 0 || g.dev != want.dev || g.ino != want.ino ||
+      g.size != want.size || g.mtime_ns != want.mtime_ns || std::memcmp(g.roi, want.roi, sizeof want.roi) != 0 ||
+      g.box != want.box || g.width <= 0 || g.height <= 0 || g.kernel_len < 0 || g.kernel_len >= 4096)
+    return false;
+  const size_t floats = static_cast<size_t>(g.width) * g.height * 3;
+  if (len != sizeof(Header) + padded(g.kernel_len) + floats * sizeof(float)) return false;  // cut short or padded
+  const char* bytes = static_cast<const char*>(base);
+  out->width = g.width, out->height = g.height;
+  out->kernel.assign(bytes + sizeof(Header), static_cast<size_t>(g.kernel_len));
+  out->pixels = std::shared_ptr<const float>(map, reinterpret_cast<const float*>(bytes + sizeof(Header) + padded(g.kernel_len)));
   return true;
 }
 
@@ -38,56 +92,42 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
-Image read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,
-                          const std::string& cache_dir, bool* hit) {
+AnalysisImage read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,
+                                  const std::string& cache_dir, bool* hit) {
   if (hit) *hit = false;
-  if (cache_dir.empty()) return crop_and_box(read_field_image(path, like), roi, box, path);
+  if (cache_dir.empty()) return uncached(path, like, roi, box);
   Header want{};
   std::memcpy(want.magic, kMagic, sizeof kMagic);
-  if (!identity(path, want)) return crop_and_box(read_field_image(path, like), roi, box, path);  // names the error
+  if (!identity(path, want)) return uncached(path, like, roi, box);  // names the error
   want.roi[0] = roi.x, want.roi[1] = roi.y, want.roi[2] = roi.w, want.roi[3] = roi.h, want.box = box;
   const std::string entry = cache_dir + "/" + base_name(path) + ".f32";
 
-  std::ifstream in(entry, std::ios::binary);
+  AnalysisImage img;
   Header got{};
-  if (in && in.read(reinterpret_cast<char*>(&got), sizeof got) && std::memcmp(got.magic, kMagic, sizeof kMagic) == 0 &&
-      got.dev == want.dev && got.ino == want.ino && got.size == want.size && got.mtime_ns == want.mtime_ns &&
-      std::memcmp(got.roi, want.roi, sizeof want.roi) == 0 && got.box == want.box && got.width > 0 && got.height > 0 &&
-      got.kernel_len >= 0 && got.kernel_len < 4096) {
-    std::string kernel(static_cast<size_t>(got.kernel_len), '\0');
-    Image img;
-    img.width = got.width, img.height = got.height;
-    img.rgb.resize(static_cast<size_t>(got.width) * got.height * 3);
-    const std::streamsize bytes = static_cast<std::streamsize>(img.rgb.size() * sizeof(float));
-    if (in.read(kernel.data(), got.kernel_len) && in.read(reinterpret_cast<char*>(img.rgb.data()), bytes) &&
-        in.peek() == std::char_traits<char>::eof()) {
-      if (!kernel.empty()) img.attrs["kernel"] = kernel;
-      if (like) {  // the checks read_field_image makes, on the recorded source size and kernel
-        if (got.source_w != like->width || got.source_h != like->height)
-          return crop_and_box(read_field_image(path, like), roi, box, path);  // throws the size message
-        const auto k = like->attrs.find("kernel");
-        if (!kernel.empty() && k != like->attrs.end() && k->second != kernel)
-          return crop_and_box(read_field_image(path, like), roi, box, path);  // throws the kernel message
-      }
-      if (hit) *hit = true;
-      return img;
+  if (map_entry(entry, want, &img, &got)) {
+    if (like) {  // the checks read_field_image makes, on the recorded source size and kernel
+      const auto k = like->attrs.find("kernel");
+      if (got.source_w != like->width || got.source_h != like->height ||
+          (!img.kernel.empty() && k != like->attrs.end() && k->second != img.kernel))
+        return uncached(path, like, roi, box);  // throws the size or kernel message
     }
+    if (hit) *hit = true;
+    return img;
   }
   // Missing, stale or cut short: from the EXR, and the entry (re)written. Only the attribute the checks need is kept.
-  const Image source = read_field_image(path, like);
-  Image img = crop_and_box(source, roi, box, path);
-  const auto k = source.attrs.find("kernel");
-  const std::string kernel = k == source.attrs.end() ? "" : k->second;
+  Image source = read_field_image(path, like);
+  const std::string kernel = kernel_of(source);
+  const int source_w = source.width, source_h = source.height;
+  const bool whole = box == 1 && (roi.w == 0 || (roi.x == 0 && roi.y == 0 && roi.w == source_w && roi.h == source_h));
+  Image cropped = whole ? std::move(source) : crop_and_box(source, roi, box, path);  // box 1 of the whole: itself
   Header h = want;
-  h.source_w = source.width, h.source_h = source.height, h.width = img.width, h.height = img.height;
+  h.source_w = source_w, h.source_h = source_h, h.width = cropped.width, h.height = cropped.height;
   h.kernel_len = static_cast<int32_t>(kernel.size());
-  std::string bytes(reinterpret_cast<const char*>(&h), sizeof h);
-  bytes += kernel;
-  bytes.append(reinterpret_cast<const char*>(img.rgb.data()), img.rgb.size() * sizeof(float));
-  write_bytes(entry, bytes);
-  img.attrs.clear();
-  if (!kernel.empty()) img.attrs["kernel"] = kernel;
-  return img;
+  std::string head(reinterpret_cast<const char*>(&h), sizeof h);
+  head += kernel;
+  head.append(padded(h.kernel_len) - kernel.size(), '\0');
+  write_parts(entry, {head, {reinterpret_cast<const char*>(cropped.rgb.data()), cropped.rgb.size() * sizeof(float)}});
+  return owned(std::move(cropped), kernel);
 }
 
 }  // namespace rf

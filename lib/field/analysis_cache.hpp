@@ -4,15 +4,25 @@
 // of these still match, and is written atomically, so it never disagrees with the images and a killed run leaves
 // either the old entry or the new one. Deleting the cache folder costs only time.
 #pragma once
+#include <memory>
 #include <string>
 
 #include "field/field.hpp"
 
 namespace rf {
 
+// An image as the analysis sees it. A cache hit maps the entry read-only: no copy, no zeroed buffer (an adaptive
+// iteration reads a hundred neighbours; copying them cost more than the inner products).
+struct AnalysisImage {
+  int width = 0, height = 0;
+  std::string kernel;                   // the image's "kernel" attribute, "" if none
+  std::shared_ptr<const float> pixels;  // width*height*3, as Image::rgb (owned, or the mapping)
+  size_t size() const { return static_cast<size_t>(width) * height * 3; }
+};
+
 // crop_and_box(read_field_image(path, like), roi, box): from `cache_dir`/<file name>.f32 when that entry matches
 // `path`, else from the EXR (and the entry is written). `cache_dir` empty: no cache. *hit (if given): from the cache.
-Image read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,
-                          const std::string& cache_dir, bool* hit = nullptr);
+AnalysisImage read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,
+                                  const std::string& cache_dir, bool* hit = nullptr);
 
 }  // namespace rf

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <cstdint>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -19,6 +20,8 @@ Image ramp(int w, int h, float scale, const std::string& kernel) {
   return img;
 }
 
+std::vector<float> px(const AnalysisImage& a) { return {a.pixels.get(), a.pixels.get() + a.size()}; }
+
 // A miss reads the EXR and writes the entry; a hit returns the same floats; a replaced image, a cut entry, another
 // region or box miss again; the size and kernel checks of read_field_image hold on a hit too.
 TEST(AnalysisCache, NeverDisagreesWithTheImages) {
@@ -29,27 +32,36 @@ TEST(AnalysisCache, NeverDisagreesWithTheImages) {
   const Roi roi{2, 1, 16, 8};
   const Image want = crop_and_box(read_field_image(p), roi, 2, p);
   bool hit = true;
-  Image a = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
+  AnalysisImage a = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
   EXPECT_FALSE(hit);
-  EXPECT_EQ(a.rgb, want.rgb);
-  Image b = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
+  EXPECT_EQ(px(a), want.rgb);
+  AnalysisImage b = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
   EXPECT_TRUE(hit);
-  EXPECT_EQ(b.rgb, want.rgb);
+  EXPECT_EQ(px(b), want.rgb);
   EXPECT_EQ(b.width, 8);
-  EXPECT_EQ(b.attrs.at("kernel"), "narrow");
+  EXPECT_EQ(b.kernel, "narrow");
+  // a hit is the entry mapped: its floats aligned after the kernel's name ("narrow", 6 bytes, padded to 8)
+  EXPECT_EQ(reinterpret_cast<uintptr_t>(b.pixels.get()) % alignof(float), 0u);
+  // an entry with bytes after its floats is not one this code wrote: a miss, and written again
+  { std::ofstream more(cache + "/7.exr.f32", std::ios::binary | std::ios::app); more << "x"; }
+  AnalysisImage e = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
+  EXPECT_FALSE(hit);
+  EXPECT_EQ(px(e), want.rgb);
+  read_analysis_image(p, nullptr, roi, 2, cache, &hit);
+  EXPECT_TRUE(hit);
   // another box: not this entry
   read_analysis_image(p, nullptr, roi, 1, cache, &hit);
   EXPECT_FALSE(hit);
   // the image replaced (written to a temporary and renamed, as every tool does): the new pixels, never the old
   write_exr(p, ramp(20, 10, 3, "narrow"), PixelFormat::float32);
-  Image c = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
+  AnalysisImage c = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
   EXPECT_FALSE(hit);
-  EXPECT_EQ(c.rgb, crop_and_box(read_field_image(p), roi, 2, p).rgb);
+  EXPECT_EQ(px(c), crop_and_box(read_field_image(p), roi, 2, p).rgb);
   // an entry cut short (a full disk, a kill between write and rename cannot leave one, but a user might)
-  { std::ofstream cut(cache + "/7.exr.f32", std::ios::binary | std::ios::trunc); cut << "rfcache1"; }
-  Image d = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
+  { std::ofstream cut(cache + "/7.exr.f32", std::ios::binary | std::ios::trunc); cut << "rfcache2"; }
+  AnalysisImage d = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
   EXPECT_FALSE(hit);
-  EXPECT_EQ(d.rgb, c.rgb);
+  EXPECT_EQ(px(d), px(c));
   // the checks against the field's first image: another size, another kernel, on a hit as on a miss
   read_analysis_image(p, nullptr, roi, 2, cache, &hit);
   ASSERT_TRUE(hit);
@@ -58,7 +70,7 @@ TEST(AnalysisCache, NeverDisagreesWithTheImages) {
   Image wide = ramp(20, 10, 1, "wide");
   EXPECT_THROW(read_analysis_image(p, &wide, roi, 2, cache), Error);
   Image same = ramp(20, 10, 1, "narrow");
-  EXPECT_EQ(read_analysis_image(p, &same, roi, 2, cache, &hit).rgb, c.rgb);
+  EXPECT_EQ(px(read_analysis_image(p, &same, roi, 2, cache, &hit)), px(c));
   EXPECT_TRUE(hit);
 }
 

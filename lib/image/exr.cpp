@@ -12,6 +12,7 @@
 #include <half.h>
 
 #include <cmath>
+#include <map>
 #include <cstdio>
 
 #include "core/error.hpp"
@@ -27,7 +28,21 @@ std::string attr_number(double v) {
   return buf;
 }
 
-Image read_exr(const std::string& path) {
+namespace {
+
+// The header's "rf:<key>" string attributes, by key.
+std::map<std::string, std::string> rf_attributes(const Imf::Header& h) {
+  std::map<std::string, std::string> attrs;
+  for (auto it = h.begin(); it != h.end(); ++it) {
+    const std::string name = it.name();
+    if (name.rfind("rf:", 0) != 0) continue;
+    if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) attrs[name.substr(3)] = a->value();
+  }
+  return attrs;
+}
+
+// The file opened; the image's size and attributes from its header, and the pixels too when `pixels`.
+Image read(const std::string& path, bool pixels) {
   if (!file_exists(path)) throw Error(path, "", "no such file");
   bool tiled = false;
   if (!Imf::isOpenExrFile(path.c_str(), tiled)) throw Error(path, "", "not an OpenEXR file");
@@ -37,6 +52,8 @@ Image read_exr(const std::string& path) {
     Image img;
     img.width = dw.max.x - dw.min.x + 1;
     img.height = dw.max.y - dw.min.y + 1;
+    img.attrs = rf_attributes(file.header());
+    if (!pixels) return img;
     if (img.width <= 0 || img.height <= 0) throw Error(path, "", "empty data window");
     img.rgb.assign(static_cast<size_t>(img.width) * img.height * 3, 0.f);
     const Imf::ChannelList& ch = file.header().channels();
@@ -50,11 +67,6 @@ Image read_exr(const std::string& path) {
       fb.insert(has_rgb ? names[c] : "Y", Imf::Slice::Make(Imf::FLOAT, img.rgb.data() + c, dw, xs, ys));
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
-    for (auto it = file.header().begin(); it != file.header().end(); ++it) {
-      const std::string name = it.name();
-      if (name.rfind("rf:", 0) != 0) continue;
-      if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) img.attrs[name.substr(3)] = a->value();
-    }
     return img;
   } catch (const Error&) {
     throw;
@@ -62,6 +74,12 @@ Image read_exr(const std::string& path) {
     throw Error(path, "", std::string("cannot read OpenEXR: ") + e.what());
   }
 }
+
+}  // namespace
+
+Image read_exr_header(const std::string& path) { return read(path, false); }
+
+Image read_exr(const std::string& path) { return read(path, true); }
 
 void write_exr(const std::string& path, const Image& img, PixelFormat format) {
   if (img.width <= 0 || img.height <= 0 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3)

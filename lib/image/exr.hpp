@@ -14,6 +14,8 @@ void set_exr_threads(int n);
 // A double as an attribute string that reads back to the same value (17 significant digits).
 std::string attr_number(double v);
 Image read_exr(const std::string& path);
+// The size and attributes only, no pixels (rgb empty).
+Image read_exr_header(const std::string& path);
 void write_exr(const std::string& path, const Image& img, PixelFormat format);
 
 // Whether path is an OpenEXR image with all its pixels there (a file cut short by a crash or a full disk is not) and,

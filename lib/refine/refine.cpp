@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/threads.hpp"
 #include "field/analysis_cache.hpp"
+#include "image/exr.hpp"
 #include "refine/leave_one_out.hpp"
 #include "refine/projection.hpp"
 
@@ -47,9 +48,10 @@ std::string error_measure_name(ErrorMeasure m) {
 
 namespace {
 
-double dot(const Image& a, const Image& b) {
+double dot(const AnalysisImage& a, const AnalysisImage& b) {
+  const float *x = a.pixels.get(), *y = b.pixels.get();
   double s = 0;
-  for (size_t i = 0; i < a.rgb.size(); ++i) s += static_cast<double>(a.rgb[i]) * b.rgb[i];
+  for (size_t i = 0, n = a.size(); i < n; ++i) s += static_cast<double>(x[i]) * y[i];
   return s;
 }
 
@@ -108,18 +110,17 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     std::set<int> ids;
     for (const auto& [a, b] : missing) ids.insert(a), ids.insert(b);
     std::vector<int> list(ids.begin(), ids.end());
-    std::map<int, Image> imgs;
+    std::map<int, AnalysisImage> imgs;
     const std::string first = image_path(opt.images, list[0]);
-    Image like = read_field_image(first);
-    like.rgb.clear();
+    const Image like = read_exr_header(first);  // the size and kernel every image is checked against
     const int threads = thread_count();
     for (size_t s = 0; s < list.size(); s += threads) {
-      std::vector<std::future<Image>> jobs;
+      std::vector<std::future<AnalysisImage>> jobs;
       std::vector<char> hits(threads, 0);
       for (size_t j = s; j < std::min(list.size(), s + threads); ++j)
         jobs.push_back(std::async(std::launch::async, [&, j] {
           bool hit = false;
-          Image img = read_analysis_image(image_path(opt.images, list[j]), &like, opt.roi, opt.box, opt.analysis_cache, &hit);
+          AnalysisImage img = read_analysis_image(image_path(opt.images, list[j]), &like, opt.roi, opt.box, opt.analysis_cache, &hit);
           hits[j - s] = hit;
           return img;
         }));
