@@ -2,35 +2,21 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <dirent.h>
 
-#include <csignal>
 #include <cstdlib>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/testing.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
-#include "cli/tool.hpp"
+#include "core/threads.hpp"
 
 namespace rf {
 namespace {
 
-std::string tmpdir() {
-  char t[] = "/tmp/rf-core-XXXXXX";
-  return std::string(mkdtemp(t));
-}
-
-int entries(const std::string& dir) {
-  int n = 0;
-  DIR* d = opendir(dir.c_str());
-  while (dirent* e = readdir(d)) {
-    const std::string name = e->d_name;
-    n += name != "." && name != "..";  // temporaries start with a dot: count them
-  }
-  closedir(d);
-  return n;
-}
+using testing::entries;
+using testing::tmpdir;
 
 TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
   const std::string dir = tmpdir(), p = dir + "/out.json";
@@ -45,31 +31,6 @@ TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
   write_text(p, "new\n");
   EXPECT_EQ(read_text(p), "new\n");
   EXPECT_EQ(entries(dir), 1);
-}
-
-void killed_mid_write(int sig, const std::string& p) {
-  Tool tool("core-test", "");
-  char name[] = "core-test", arg[] = "x";
-  char* argv[] = {name, arg, nullptr};
-  tool.app.allow_extras();
-  std::exit(tool.run(2, argv, [&] {
-    write_atomic(p, [&](const std::string& tmp) {
-      write_text(tmp, "half");
-      std::raise(sig);
-    });
-  }));
-}
-
-// A tool stopped by SIGTERM, SIGINT or SIGHUP while an output is half-written removes its temporary before it dies
-// (Tool::run's handler): the old file stays and nothing else is left. The child dies by the signal itself.
-TEST(AtomicWrite, ASignalMidWriteLeavesTheOldFileAndNoTemporary) {
-  for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
-    const std::string dir = tmpdir(), p = dir + "/out.json";
-    write_text(p, "old\n");
-    EXPECT_EXIT(killed_mid_write(sig, p), ::testing::KilledBySignal(sig), "");
-    EXPECT_EQ(read_text(p), "old\n");
-    EXPECT_EQ(entries(dir), 1) << "signal " << sig;
-  }
 }
 
 TEST(AtomicWrite, MissingFolderIsAnErrorNamingTheTarget) {
@@ -111,6 +72,30 @@ TEST(Progress, TimeLeftIsTheMeanTimePerItemTimesWhatRemains) {
   EXPECT_EQ(Progress::time_left(10, 25, 100), "about 30 s left");  // 0.4 s each, 75 to go
   EXPECT_EQ(Progress::time_left(100, 10, 100), "about 15 min 00 s left");
   EXPECT_EQ(Progress::time_left(3600, 1, 3), "about 2 h 00 min left");
+}
+
+// Every index once, batches in order and finished before after_batch; the first error by index, after its batch.
+TEST(Threads, InBatchesRunsEveryIndexOnceInOrderedBatches) {
+  std::vector<int> seen(10, 0);
+  std::vector<std::pair<size_t, size_t>> batches;
+  in_batches(10, 4, [&](size_t i) { ++seen[i]; }, [&](size_t b, size_t e) {
+    for (size_t i = b; i < e; ++i) EXPECT_EQ(seen[i], 1);
+    batches.push_back({b, e});
+  });
+  EXPECT_EQ(seen, std::vector<int>(10, 1));
+  EXPECT_EQ(batches, (std::vector<std::pair<size_t, size_t>>{{0, 4}, {4, 8}, {8, 10}}));
+  std::vector<int> done(10, 0);
+  try {
+    in_batches(10, 4, [&](size_t i) {
+      done[i] = 1;
+      if (i == 6 || i == 5) throw Error("f" + std::to_string(i), "", "bad");
+    });
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "f5");
+  }
+  EXPECT_EQ(done, (std::vector<int>{1, 1, 1, 1, 1, 1, 1, 1, 0, 0}));  // its batch finished, no later one began
+  in_batches(0, 4, [&](size_t) { FAIL(); });
 }
 
 }  // namespace

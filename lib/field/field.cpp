@@ -1,9 +1,9 @@
 #include "field/field.hpp"
 
 #include <algorithm>
-#include <future>
 
 #include "core/error.hpp"
+#include "core/threads.hpp"
 
 namespace rf {
 
@@ -38,30 +38,19 @@ Image weighted_sum(const std::vector<WeightedImage>& all_terms, int threads,
   out.width = first.width, out.height = first.height, out.attrs = first.attrs;
   out.attrs.erase("id"), out.attrs.erase("theta_rad"), out.attrs.erase("phi_rad");
   std::vector<Image> batch(threads);
-  for (size_t start = 0; start < terms.size(); start += threads) {
-    const size_t n = std::min(terms.size() - start, static_cast<size_t>(threads));
-    // Plain threads, not OpenMP: an OpenMP team spinning between these short regions starves the readers.
-    std::vector<std::future<Image>> reads;
-    for (size_t j = 0; j < n; ++j) {
-      if (start + j == 0) {
-        std::promise<Image> p;
-        p.set_value(std::move(first));
-        reads.push_back(p.get_future());
-      } else {
-        reads.push_back(std::async(std::launch::async, read_field_image, terms[start + j].path, &out));
-      }
-    }
-    for (size_t j = 0; j < n; ++j) batch[j] = reads[j].get();  // rethrows a reader's error, in list order
+  in_batches(terms.size(), threads, [&](size_t i) {  // a reader's error is rethrown in list order
+    batch[i % threads] = i == 0 ? std::move(first) : read_field_image(terms[i].path, &out);
+  }, [&](size_t begin, size_t end) {
     const size_t size = acc.size();
-    for (size_t j = 0; j < n; ++j) {
-      const auto& k = terms[start + j].k;
-      const float* px = batch[j].rgb.data();
+    for (size_t t = begin; t < end; ++t) {
+      const auto& k = terms[t].k;
+      const float* px = batch[t - begin].rgb.data();
       for (size_t i = 0; i < size; i += 3)
         for (int c = 0; c < 3; ++c) acc[i + c] += k[c] * px[i + c];
-      batch[j] = Image{};
+      batch[t - begin] = Image{};
     }
-    if (progress) progress(start + n, terms.size());
-  }
+    if (progress) progress(end, terms.size());
+  });
   out.rgb.resize(acc.size());
   for (size_t i = 0; i < acc.size(); ++i) out.rgb[i] = static_cast<float>(acc[i]);
   return out;

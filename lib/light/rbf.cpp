@@ -206,4 +206,31 @@ LightWeights rbf_weights_for_lights(const RbfModel& m, const std::vector<Directi
   return lw;
 }
 
+json lambda_document(const Locator& loc, Scheme scheme, const RbfModel* rbf, const std::vector<Vec3>& dirs,
+                     const std::vector<int>& ids) {
+  const Triangulation& t = loc.triangulation();
+  json qs = json::array();
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    if (rbf) {  // every direction of the field weighs in
+      const Eigen::VectorXd w = rbf->weights_at(dirs[i]);
+      json q{{"theta_rad", theta_of(dirs[i])}, {"phi_rad", phi_of(dirs[i])}, {"in", "rbf"},
+                 {"ids", t.ids}, {"lambda", std::vector<double>(w.data(), w.data() + w.size())}};
+      if (!ids.empty()) q["id"] = ids[i];
+      qs.push_back(q);
+      continue;
+    }
+    const Lambda l = lambda_at(loc, dirs[i], scheme);
+    json q{{"theta_rad", theta_of(dirs[i])}, {"phi_rad", phi_of(dirs[i])},
+               {"in", l.triangle >= 0 ? "triangle" : "arc"}};
+    if (!ids.empty()) q["id"] = ids[i];
+    json vid = json::array(), w = json::array();
+    for (int c = 0; c < 3; ++c)
+      if (l.v[c] >= 0) vid.push_back(t.ids[l.v[c]]), w.push_back(l.w[c]);
+    q["ids"] = vid, q["lambda"] = w;
+    qs.push_back(q);
+  }
+  return {{"schema", schema_id("lambda")}, {"queries", qs}};
+}
+
+
 }  // namespace rf

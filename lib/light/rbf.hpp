@@ -74,4 +74,10 @@ json rbf_record(const std::string& path, const RbfModel& m);
 LightWeights rbf_weights_for_map(const RbfModel& m, const Image& map, const MapLight& how);
 LightWeights rbf_weights_for_lights(const RbfModel& m, const std::vector<DirectionalLight>& lights);
 
+// The interpolation weights at query directions (rf/lambda/1): each query's (at most three) vertices and lambda
+// (Eq. 11-13) and whether it fell in a triangle or on the rim's arc, or with `rbf`, every direction's RBF weight.
+// ids: the queries' own (may be empty).
+json lambda_document(const Locator& loc, Scheme scheme, const RbfModel* rbf, const std::vector<Vec3>& dirs,
+                     const std::vector<int>& ids);
+
 }  // namespace rf

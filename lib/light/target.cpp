@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/manifest.hpp"
+#include "image/exr.hpp"
+#include "sphere/direction_set.hpp"
 #include "sphere/lens.hpp"
 
 namespace rf {
@@ -124,6 +127,12 @@ std::vector<double> light_per_triangle(const Locator& loc, const Image& map, con
   return w;
 }
 
+std::vector<double> light_per_triangle(const Locator& loc, const std::string& path, const MapLight& how) {
+  const Image map = read_exr(path);
+  check_finite(map, path);
+  return with_file(path, [&] { return light_per_triangle(loc, map, how); });
+}
+
 LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map, const MapLight& how) {
   check_map_shape(map, how);
   const int n = static_cast<int>(loc.triangulation().dirs.size());
@@ -187,6 +196,24 @@ LightWeights weights_for_lights(const Locator& loc, Scheme scheme, const std::ve
     add_lambda(lambda_at(loc, l.dir, scheme), l.rgb, lw.k, touched);
   }
   return lw;
+}
+
+std::vector<DirectionalLight> read_lights(const std::string& path, double rotate_rad, double scale) {
+  const json l = read_manifest(path, "lights");
+  std::vector<DirectionalLight> lights;
+  with_file(path, [&] {
+    for (size_t i = 0; i < l["lights"].size(); ++i) {
+      const json& e = l["lights"][i];
+      const std::string f = "lights[" + std::to_string(i) + "]";
+      DirectionalLight d{parse_direction(e, f), {e["rgb"][0], e["rgb"][1], e["rgb"][2]}};
+      for (double c : d.rgb)
+        if (!std::isfinite(c)) throw Error("", f + ".rgb", "is not finite");
+      d.dir = rotate_about_z(d.dir, std::cos(rotate_rad), std::sin(rotate_rad));
+      for (double& v : d.rgb) v *= scale;
+      lights.push_back(d);
+    }
+  });
+  return lights;
 }
 
 }  // namespace rf

@@ -44,6 +44,9 @@ struct DirectionalLight {
   Rgb rgb;
 };
 
+// Directional lights (rf/lights/1), turned about the vertical axis by rotate_rad and scaled; every rgb finite.
+std::vector<DirectionalLight> read_lights(const std::string& path, double rotate_rad, double scale);
+
 struct LightWeights {
   std::vector<Rgb> k;        // per vertex of the triangulation
   Rgb upper{{0, 0, 0}};      // integral of L over the upper hemisphere (= sum of k, up to rounding)
@@ -60,6 +63,8 @@ LightWeights weights_for_lights(const Locator& loc, Scheme scheme, const std::ve
 // horizon belongs to the triangle of the boundary edge above it (the arc rule interpolates it from that edge's ends),
 // light below the horizon to none.
 std::vector<double> light_per_triangle(const Locator& loc, const Image& map, const MapLight& how);
+// The same for the map read from `path` (finite pixels checked; errors name the file).
+std::vector<double> light_per_triangle(const Locator& loc, const std::string& path, const MapLight& how);
 
 // One texel of a map: its direction in the map's own frame (before rotation) and solid angle. A latlong row across
 // the horizon gives two parts. Exposed for tests.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <numeric>
 #include <set>
 
@@ -113,31 +112,20 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     std::map<int, AnalysisImage> imgs;
     const std::string first = image_path(opt.images, list[0]);
     const Image like = read_exr_header(first);  // the size and kernel every image is checked against
-    const int threads = thread_count();
-    for (size_t s = 0; s < list.size(); s += threads) {
-      std::vector<std::future<AnalysisImage>> jobs;
-      std::vector<char> hits(threads, 0);
-      for (size_t j = s; j < std::min(list.size(), s + threads); ++j)
-        jobs.push_back(std::async(std::launch::async, [&, j] {
-          bool hit = false;
-          AnalysisImage img = read_analysis_image(image_path(opt.images, list[j]), &like, opt.roi, opt.box, opt.analysis_cache, &hit);
-          hits[j - s] = hit;
-          return img;
-        }));
-      for (size_t j = s; j < std::min(list.size(), s + threads); ++j) {
-        imgs[list[j]] = jobs[j - s].get();
-        r.images_from_cache += hits[j - s];
-      }
-    }
+    std::vector<AnalysisImage> read(list.size());
+    std::vector<char> hits(list.size(), 0);
+    in_batches(list.size(), thread_count(), [&](size_t j) {
+      bool hit = false;
+      read[j] = read_analysis_image(image_path(opt.images, list[j]), &like, opt.roi, opt.box, opt.analysis_cache, &hit);
+      hits[j] = hit;
+    });
+    for (size_t j = 0; j < list.size(); ++j) imgs[list[j]] = read[j], r.images_from_cache += hits[j];
     r.images_read = static_cast<int>(list.size());
     std::vector<double> values(missing.size());
-    std::vector<std::future<void>> jobs;
-    for (int t = 0; t < threads; ++t)
-      jobs.push_back(std::async(std::launch::async, [&, t] {
-        for (size_t k = t; k < missing.size(); k += threads)
-          values[k] = dot(imgs.at(missing[k].first), imgs.at(missing[k].second));
-      }));
-    for (auto& j : jobs) j.get();
+    const size_t threads = static_cast<size_t>(thread_count());
+    in_batches(threads, static_cast<int>(threads), [&](size_t t) {  // one stripe of the pairs per thread
+      for (size_t k = t; k < missing.size(); k += threads) values[k] = dot(imgs.at(missing[k].first), imgs.at(missing[k].second));
+    });
     for (size_t k = 0; k < missing.size(); ++k) inner[missing[k]] = values[k];
   }
   auto ip = [&](int a, int b) { return inner.at({std::min(tri.ids[a], tri.ids[b]), std::max(tri.ids[a], tri.ids[b])}); };
@@ -307,6 +295,21 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   else if (opt.budget > 0 && static_cast<int>(r.next.ids.size()) >= opt.budget)
     r.stop = "budget of " + std::to_string(opt.budget) + " images reached";
   return r;
+}
+
+DirectionSet read_pool(const std::string& path) {
+  DirectionSet pool = read_set(path);
+  for (size_t k = 0; k < pool.ids.size(); ++k)
+    if (pool.source_id(k) < 0)
+      throw Error(path, "directions[" + std::to_string(k) + "].source_id",
+                  "is missing: a pool names the source entry of each direction (replay split writes one)");
+  return pool;
+}
+
+json stopped_errors_to_json(const json& stopped) {
+  return json{{"schema", schema_id("errors")}, {"directions", json::array()}, {"triangles", json::array()},
+              {"inserted", json::array()}, {"skipped", json::array()}, {"total_error", 0}, {"total_norm2", 0},
+              {"stop", stopped}};
 }
 
 json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure) {

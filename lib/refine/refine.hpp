@@ -86,6 +86,11 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
 
 // The analysis as errors.json holds it (rf/errors/1) but for set, triangulation, iteration and producer: each
 // direction's error (and, for leave-one-out, what predicted it), each triangle's, the insertions and the skips.
+// A replay source's pool (replay split): a set naming the source entry of each direction.
+DirectionSet read_pool(const std::string& path);
+
 json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure);
+// The same for a session that has ended (its set says "stopped"): nothing analysed, the reason carried on.
+json stopped_errors_to_json(const json& stopped);
 
 }  // namespace rf

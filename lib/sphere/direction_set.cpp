@@ -9,6 +9,12 @@
 
 namespace rf {
 
+size_t index_of(const DirectionSet& set, int id, const std::string& path) {
+  for (size_t i = 0; i < set.ids.size(); ++i)
+    if (set.ids[i] == id) return i;
+  throw Error(path, "directions", "has no id " + std::to_string(id));
+}
+
 double median_nearest_angle_rad(const std::vector<Vec3>& dirs) {
   if (dirs.size() < 2) return 0;
   std::vector<double> nn;  // the largest cosine to another direction, per direction

@@ -27,6 +27,8 @@ struct DirectionSet {
 // `doc`: when given, receives the manifest as read.
 DirectionSet read_set(const std::string& path, json* doc = nullptr);
 json set_to_json(const DirectionSet& set);
+// The index of `id` in the set read from `path`; an id it has not is an error naming the file ("has no id 7").
+size_t index_of(const DirectionSet& set, int id, const std::string& path);
 
 // The median, over the directions, of the angle to the nearest other one: a set's own spacing (0 for fewer than 2).
 double median_nearest_angle_rad(const std::vector<Vec3>& dirs);

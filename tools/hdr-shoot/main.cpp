@@ -64,9 +64,7 @@ int main(int argc, char** argv) {
     }
     if (!set_path.empty()) {
       const rf::DirectionSet set = rf::read_set(set_path);
-      size_t i = 0;
-      while (i < set.ids.size() && set.ids[i] != id) ++i;
-      if (i == set.ids.size()) throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
+      const size_t i = rf::index_of(set, id, set_path);
       req.dir = set.dirs[i], req.id = id;
       if (!set.kernels[i].empty() && req.kernel == "narrow") req.kernel = set.kernels[i];
     } else if (theta_deg >= 0) {

@@ -77,11 +77,8 @@ int main(int argc, char** argv) {
       rf::json next = set_doc;
       next["iteration"] = set.iteration + 1;
       next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
-      const rf::json errors{{"schema", rf::schema_id("errors")}, {"set", set_path}, {"triangulation", tri_path},
-                            {"iteration", set.iteration}, {"directions", rf::json::array()},
-                            {"triangles", rf::json::array()}, {"inserted", rf::json::array()},
-                            {"skipped", rf::json::array()}, {"total_error", 0}, {"total_norm2", 0},
-                            {"stop", set_doc["stopped"]}};
+      rf::json errors = rf::stopped_errors_to_json(set_doc["stopped"]);
+      errors["set"] = set_path, errors["triangulation"] = tri_path, errors["iteration"] = set.iteration;
       std::vector<std::pair<std::string, std::string>> files{{errors_path, rf::manifest_text(errors_path, errors, "errors")}};
       // the same set, so the same inner products: passed on, so that every iteration has its side outputs
       if (!inner_out.empty() && !cache_path.empty() && rf::file_exists(cache_path))
@@ -93,10 +90,7 @@ int main(int argc, char** argv) {
     const rf::Triangulation tri = rf::read_tri(tri_path);
     if (!pool_path.empty()) {
       opt.from_pool = true;
-      opt.pool = rf::read_set(pool_path);
-      for (size_t k = 0; k < opt.pool.ids.size(); ++k)
-        if (opt.pool.source_id(k) < 0)
-          throw rf::Error(pool_path, "directions[" + std::to_string(k) + "].source_id", "is missing: a pool names the source entry of each direction (replay split writes one)");
+      opt.pool = rf::read_pool(pool_path);
       inputs.push_back(pool_path);
     }
     if (!opt.analysis_cache.empty()) {
@@ -107,13 +101,10 @@ int main(int argc, char** argv) {
     if (!light_path.empty()) {
       if (opt.measure != rf::ErrorMeasure::loo_area2)
         throw rf::Error(light_path, "", "a target light weights loo-area2; give --error loo-area2");
-      const rf::Image map = rf::read_exr(light_path);
-      rf::check_finite(map, light_path);
       rf::MapLight how;
       how.projection = rf::parse_projection(light_proj);
       how.rotate_rad = light_rotate_deg * M_PI / 180;
-      const rf::Locator loc(tri);
-      opt.light = rf::with_file(light_path, [&] { return rf::light_per_triangle(loc, map, how); });
+      opt.light = rf::light_per_triangle(rf::Locator(tri), light_path, how);
       inputs.push_back(light_path);
     }
     // what the inner products were computed from: a cache of other images (folder, size, crop, filter) is not used

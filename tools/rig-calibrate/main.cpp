@@ -3,8 +3,6 @@
 //          the object (the virtual rig's, as the DMX side left it, an exec camera, or a bracket through libgphoto2)
 //   fit    photographs -> calibration.json: each spot's direction and brightness factor
 //   aim    a direction -> the preferred head, its pan and tilt, and the brightness factor (a check)
-#include <cstdio>
-
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
@@ -86,8 +84,8 @@ int main(int argc, char** argv) {
       const rf::RigCalibration c = rf::read_calibration(cal);
       const rf::Aim a = rf::aim_for(c, rf::dir_from_theta_phi(theta_deg * M_PI / 180, phi_deg * M_PI / 180));
       if (a.head < 0) throw rf::Error(cal, "", "no head reaches theta " + std::to_string(theta_deg) + ", phi " + std::to_string(phi_deg));
-      std::printf("{\"head\": \"%s\", \"pan_deg\": %.6f, \"tilt_deg\": %.6f, \"brightness\": %.9g}\n",
-                  c.heads[a.head].c_str(), a.pan_deg, a.tilt_deg, a.brightness);
+      rf::write_text("-", rf::json{{"head", c.heads[a.head]}, {"pan_deg", a.pan_deg}, {"tilt_deg", a.tilt_deg},
+                                   {"brightness", a.brightness}}.dump() + "\n");
     }
   });
 }

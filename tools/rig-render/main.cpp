@@ -83,13 +83,10 @@ int main(int argc, char** argv) {
       return set.kernels[i];
     };
     if (id >= 0) {
-      for (size_t i = 0; i < set.ids.size(); ++i)
-        if (set.ids[i] == id) {
-          const std::string path = !out.empty() ? out : out_dir + "/" + std::to_string(id) + ".exr";
-          rf::with_file(set_path, [&] { render_one(set.dirs[i], id, path, spec_of(i)); });
-          return;
-        }
-      throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
+      const size_t i = rf::index_of(set, id, set_path);
+      const std::string path = !out.empty() ? out : out_dir + "/" + std::to_string(id) + ".exr";
+      rf::with_file(set_path, [&] { render_one(set.dirs[i], id, path, spec_of(i)); });
+      return;
     }
     if (out_dir.empty()) throw rf::UsageError("", "--set without --id needs --out-dir");
     rf::Progress progress(tool.name(), "images", set.ids.size(), quiet);

@@ -2,7 +2,6 @@
 // one rendering against another in the same light; --loo: of each of a field's images predicted from the others.
 
 #include <cstdio>
-#include <future>
 #include <optional>
 
 #include "core/error.hpp"
@@ -13,7 +12,8 @@
 #include "light/interpolation.hpp"
 #include "light/rbf.hpp"
 #include "mesh/triangulation_io.hpp"
-#include "refine/leave_one_out.hpp"
+#include "image/exr.hpp"
+#include "refine/evaluate.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
@@ -89,49 +89,18 @@ int main(int argc, char** argv) {
     rf::DirectionSet refs;
     if (!loo) refs = rf::read_set(ref_set);
     if (!loo && refs.ids.empty()) throw rf::Error(ref_set, "directions", "is empty: no reference to measure the field against");
-    // The field, cropped and filtered, held in memory (each image read once); references are streamed. Every image,
-    // field or reference, must have the size and kernel of the field's first.
-    rf::Image like = rf::read_field_image(rf::image_path(images, t.ids[0]));
-    like.rgb.clear();
-    std::vector<rf::Image> field(t.ids.size());
-    for (size_t i = 0; i < t.ids.size(); ++i) field[i] = prep(rf::image_path(images, t.ids[i]), &like);
     // what is measured: each reference direction, or (--loo) each of the field's own
     const std::vector<int>& ids = loo ? t.ids : refs.ids;
     const std::vector<rf::Vec3>& dirs = loo ? t.dirs : refs.dirs;
     const size_t n = ids.size();
-    std::vector<double> errs(n), ref_ss(n);
     rf::Progress progress(tool.name(), loo ? "directions" : "references", n, quiet);
-    if (loo) {
-#pragma omp parallel for schedule(dynamic) num_threads(rf::thread_count())
-      for (long i = 0; i < static_cast<long>(n); ++i) {
-        errs[i] = rf::sse(rf::predict(rf::leave_one_out_lambda(t, static_cast<int>(i), scheme), field), field[i]);
-        ref_ss[i] = rf::sum_squares(field[i]);
-      }
-      progress.update(n);
-    } else {
-      const rf::Locator loc(t);
-      rf::Image ref_like = like;
-      if (any_kernel) ref_like.attrs.erase("kernel");
-      const int threads = rf::thread_count();
-      rf::set_exr_threads(0);
-      for (size_t start = 0; start < n; start += threads) {
-        std::vector<std::future<void>> jobs;
-        for (size_t r = start; r < std::min(n, start + threads); ++r)
-          jobs.push_back(std::async(std::launch::async, [&, r] {
-            const std::string path = rf::image_path(ref_images, refs.ids[r]);
-            const rf::Image ref = prep(path, &ref_like);
-            if (rbf) {
-              const Eigen::VectorXd w = rbf->weights_at(refs.dirs[r]);
-              errs[r] = rf::sse(rf::predict(std::vector<double>(w.data(), w.data() + w.size()), field), ref);
-            } else {
-              errs[r] = rf::sse(rf::predict(rf::lambda_at(loc, refs.dirs[r], scheme), field), ref);
-            }
-            ref_ss[r] = rf::sum_squares(ref);
-          }));
-        for (auto& j : jobs) j.get();
-        progress.update(std::min(n, start + threads));
-      }
-    }
+    rf::EvalOptions opt;
+    opt.images = images, opt.roi = roi, opt.box = box, opt.scheme = scheme, opt.any_kernel = any_kernel;
+    opt.rbf = rbf ? &*rbf : nullptr;
+    opt.progress = [&](size_t done) { progress.update(done); };
+    rf::set_exr_threads(0);  // the library reads files in parallel, each on one thread
+    const rf::FieldErrors fe = loo ? rf::field_errors_loo(t, opt) : rf::field_errors(t, refs, ref_images, opt);
+    const std::vector<double>&errs = fe.sse, &ref_ss = fe.ref_ss;
     rf::json per = rf::json::array();
     double total = 0, ss = 0, mx = 0;
     for (size_t r = 0; r < n; ++r) {
@@ -146,7 +115,7 @@ int main(int argc, char** argv) {
     doc["max_sse"] = mx;
     doc["references"] = n;
     if (loo) {
-      finish(total, ss, static_cast<long>(field[0].width) * field[0].height);
+      finish(total, ss, static_cast<long>(fe.width) * fe.height);
       doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path});
       rf::write_manifest(out, doc, "eval");
       return;
@@ -160,7 +129,7 @@ int main(int argc, char** argv) {
     if (closest < 1e-6)
       std::fprintf(stderr, "sse-eval: %s: a reference direction is one of the field's own: its error is not held out\n",
                    ref_set.c_str());
-    finish(total, ss, static_cast<long>(field[0].width) * field[0].height);
+    finish(total, ss, static_cast<long>(fe.width) * fe.height);
     doc["producer"] = rf::producer(tool.name(), tool.args(), rbf_path.empty() ? std::vector<std::string>{tri_path, ref_set}
                                                                              : std::vector<std::string>{tri_path, ref_set, rbf_path});
     rf::write_manifest(out, doc, "eval");

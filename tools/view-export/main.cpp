@@ -15,23 +15,7 @@
 namespace {
 
 void write_floats(const std::string& path, const std::vector<float>& v) {
-  rf::write_bytes(path, std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float)));
-}
-
-// Averages f x f blocks (the last partial ones dropped).
-rf::Image box_down(const rf::Image& img, int f) {
-  rf::Image out;
-  out.width = img.width / f, out.height = img.height / f;
-  out.rgb.assign(static_cast<size_t>(out.width) * out.height * 3, 0.f);
-  for (int y = 0; y < out.height; ++y)
-    for (int x = 0; x < out.width; ++x)
-      for (int c = 0; c < 3; ++c) {
-        double s = 0;
-        for (int j = 0; j < f; ++j)
-          for (int i = 0; i < f; ++i) s += img.at(x * f + i, y * f + j)[c];
-        out.at(x, y)[c] = static_cast<float>(s / (f * f));
-      }
-  return out;
+  rf::write_parts(path, {{reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float)}});
 }
 
 std::string copy_file(const std::string& from, const std::string& to) {
@@ -77,7 +61,7 @@ int main(int argc, char** argv) {
         rf::Image img = rf::read_field_image(path, v ? &first : nullptr);
         if (v == 0) first = img;
         const int f = std::max(1, static_cast<int>(std::ceil(std::max(img.width, img.height) / double(max_size))));
-        const rf::Image small = f > 1 ? box_down(img, f) : img;
+        const rf::Image small = f > 1 ? rf::crop_and_box(img, {}, f, path) : img;
         if (width == 0) width = small.width, height = small.height;
         if (small.width != width || small.height != height)
           throw rf::Error(path, "", "down-sampled to " + std::to_string(small.width) + "x" + std::to_string(small.height) +
@@ -99,7 +83,8 @@ int main(int argc, char** argv) {
       rf::check_finite(map, m);
       if (map.width != 2 * map.height) throw rf::Error(m, "", "is not a latlong map (width must be twice the height)");
       const int f = std::max(1, map.width / map_width);
-      const rf::Image small = f > 1 ? box_down(map, f) : map;
+      rf::Image small = f > 1 ? rf::crop_and_box(map, {}, f, m) : map;
+      small.attrs.clear();
       std::string name = m.substr(m.find_last_of('/') + 1);
       name = name.substr(0, name.find_last_of('.'));
       const std::string file = "data/map-" + std::to_string(doc["maps"].size());

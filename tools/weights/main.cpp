@@ -16,32 +16,6 @@ namespace {
 
 rf::json rgb(const rf::Rgb& v) { return rf::json::array({v[0], v[1], v[2]}); }
 
-rf::json lambda_doc(const rf::Locator& loc, rf::Scheme scheme, const rf::RbfModel* rbf, const std::vector<rf::Vec3>& dirs,
-                    const std::vector<int>& ids) {
-  const rf::Triangulation& t = loc.triangulation();
-  rf::json qs = rf::json::array();
-  for (size_t i = 0; i < dirs.size(); ++i) {
-    if (rbf) {  // every direction of the field weighs in
-      const Eigen::VectorXd w = rbf->weights_at(dirs[i]);
-      rf::json q{{"theta_rad", rf::theta_of(dirs[i])}, {"phi_rad", rf::phi_of(dirs[i])}, {"in", "rbf"},
-                 {"ids", t.ids}, {"lambda", std::vector<double>(w.data(), w.data() + w.size())}};
-      if (!ids.empty()) q["id"] = ids[i];
-      qs.push_back(q);
-      continue;
-    }
-    const rf::Lambda l = rf::lambda_at(loc, dirs[i], scheme);
-    rf::json q{{"theta_rad", rf::theta_of(dirs[i])}, {"phi_rad", rf::phi_of(dirs[i])},
-               {"in", l.triangle >= 0 ? "triangle" : "arc"}};
-    if (!ids.empty()) q["id"] = ids[i];
-    rf::json vid = rf::json::array(), w = rf::json::array();
-    for (int c = 0; c < 3; ++c)
-      if (l.v[c] >= 0) vid.push_back(t.ids[l.v[c]]), w.push_back(l.w[c]);
-    q["ids"] = vid, q["lambda"] = w;
-    qs.push_back(q);
-  }
-  return {{"schema", rf::schema_id("lambda")}, {"queries", qs}};
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -100,7 +74,7 @@ int main(int argc, char** argv) {
       } else {
         dirs.push_back(rf::dir_from_theta_phi(at_deg[0] * M_PI / 180, at_deg[1] * M_PI / 180));
       }
-      doc.update(lambda_doc(loc, scheme, rbf ? &*rbf : nullptr, dirs, ids));
+      doc.update(rf::lambda_document(loc, scheme, rbf ? &*rbf : nullptr, dirs, ids));
       doc["triangulation"] = tri_path;
       doc["scheme"] = scheme_s;
       doc["producer"] = rf::producer(tool.name(), tool.args(), inputs);
@@ -127,20 +101,7 @@ int main(int argc, char** argv) {
                       {"height", map.height}};
       light_file = map_path;
     } else {
-      const rf::json l = rf::read_manifest(lights_path, "lights");
-      std::vector<rf::DirectionalLight> lights;
-      rf::with_file(lights_path, [&] {
-        for (size_t i = 0; i < l["lights"].size(); ++i) {
-          const rf::json& e = l["lights"][i];
-          const std::string f = "lights[" + std::to_string(i) + "]";
-          rf::DirectionalLight d{rf::parse_direction(e, f), {e["rgb"][0], e["rgb"][1], e["rgb"][2]}};
-          for (double c : d.rgb)
-            if (!std::isfinite(c)) throw rf::Error("", f + ".rgb", "is not finite");
-          d.dir = rf::rotate_about_z(d.dir, std::cos(rotate_deg * M_PI / 180), std::sin(rotate_deg * M_PI / 180));
-          for (double& v : d.rgb) v *= scale;
-          lights.push_back(d);
-        }
-      });
+      const std::vector<rf::DirectionalLight> lights = rf::read_lights(lights_path, rotate_deg * M_PI / 180, scale);
       lw = rbf ? rf::rbf_weights_for_lights(*rbf, lights) : rf::weights_for_lights(loc, scheme, lights);
       doc["light"] = {{"kind", "lights"}, {"file", lights_path}, {"rotate_rad", rotate_deg * M_PI / 180}, {"scale", scale}};
       light_file = lights_path;
