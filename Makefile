@@ -101,6 +101,18 @@ test-run: test-build
 	bats --formatter tap tests tools | tee build/bats.tap | grep -v '^ok ' || true
 	@tests/bats-summary build/bats.tap
 
+# make lint: the code's layout (.clang-format, Debian's clang-format 14) and cppcheck's warning, performance and
+# portability checks over the library and the tools (tests aside: cppcheck does not expand GoogleTest's macros); CI
+# runs it before make test. make format applies the layout.
+FORMAT_SRCS := $(wildcard lib/*/*.cpp lib/*/*.hpp tools/*/*.cpp tests/*/*.cpp)
+lint:
+	scripts/install-deps lint
+	@clang-format --dry-run --Werror $(FORMAT_SRCS) && echo "lint: $(words $(FORMAT_SRCS)) files follow .clang-format"
+	@cppcheck --quiet --enable=warning,performance,portability --std=c++17 --language=c++ --error-exitcode=1 \
+	  --inline-suppr -j$(NPROC) -I lib $(LIB_SRCS) $(wildcard tools/*/*.cpp) && echo "lint: cppcheck found nothing"
+format:
+	clang-format -i $(FORMAT_SRCS)
+
 # make sanitize: the unit tests and every bats suite once more with AddressSanitizer and UndefinedBehaviorSanitizer,
 # on a copy of the tree in build/san (its own bin/ and build/, so the normal build stays as it is); without -Werror,
 # since GCC 12 warns about its own <regex> under the sanitizers (maybe-uninitialized). umockdev preloads its library
@@ -220,5 +232,5 @@ print-layers:
 clean:
 	rm -rf bin build
 
-.PHONY: all deps test test-build test-run man install print-layers sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
+.PHONY: all deps lint format test test-build test-run man install print-layers sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

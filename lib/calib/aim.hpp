@@ -4,8 +4,8 @@
 #pragma once
 #include <string>
 
-#include "core/manifest.hpp"
 #include "calib/calibration.hpp"
+#include "core/manifest.hpp"
 #include "device/rig_setup.hpp"
 
 namespace rf {
@@ -23,7 +23,8 @@ AimResult aim_rig(const Rig& rig, const std::string& rig_path, const RigCalibrat
 
 // Head `head` (of the rig) on at pan and tilt with the kernel's iris and frost, the others dark where they are; the
 // settle time of its move (the calibration's photographs aim so, by pan and tilt).
-double aim_head_at(const Rig& rig, RigState& state, int head, double pan_deg, double tilt_deg, const std::string& kernel);
+double aim_head_at(const Rig& rig, RigState& state, int head, double pan_deg, double tilt_deg,
+                   const std::string& kernel);
 
 // Seconds the slowest head needs from anywhere to anywhere (its whole pan and tilt range) plus its settle: the wait
 // after a frame that may have lapsed (a network DMX receiver that lost its source may have moved the heads).

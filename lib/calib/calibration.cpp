@@ -16,7 +16,8 @@ CalSample measure_photo(const Image& img, double threshold, double radius_px) {
   how.projection = Projection::fisheye;
   how.lens.radius = radius_px;
   double peak = 0;
-  for (size_t i = 0; i < img.rgb.size(); i += 3) peak = std::max(peak, double(img.rgb[i] + img.rgb[i + 1] + img.rgb[i + 2]));
+  for (size_t i = 0; i < img.rgb.size(); i += 3)
+    peak = std::max(peak, double(img.rgb[i] + img.rgb[i + 1] + img.rgb[i + 2]));
   CalSample s;
   if (!(peak > 0)) return s;
   Vec3 sum = Vec3::Zero();
@@ -58,8 +59,10 @@ RigCalibration read_calibration(const std::string& path) {
     CalSample s;
     s.head = e["head"], s.pan_deg = e["pan_deg"], s.tilt_deg = e["tilt_deg"], s.lit = e["lit"];
     if (s.head < 0 || s.head >= static_cast<int>(c.heads.size()))
-      throw Error(path, "table", "names head " + std::to_string(s.head) + ", but there are " + std::to_string(c.heads.size()));
-    if (s.lit) s.dir = dir_from_theta_phi(e["theta_rad"], e["phi_rad"]), s.brightness = e["brightness"], s.pixels = e["pixels"];
+      throw Error(path, "table",
+                  "names head " + std::to_string(s.head) + ", but there are " + std::to_string(c.heads.size()));
+    if (s.lit)
+      s.dir = dir_from_theta_phi(e["theta_rad"], e["phi_rad"]), s.brightness = e["brightness"], s.pixels = e["pixels"];
     c.samples.push_back(s);
   }
   return c;
@@ -75,7 +78,8 @@ class Grid {
     bool first = true;
     for (const auto& s : c.samples)
       if (s.head == head) {
-        pan0_ = first ? s.pan_deg : std::min(pan0_, s.pan_deg), tilt0_ = first ? s.tilt_deg : std::min(tilt0_, s.tilt_deg);
+        pan0_ = first ? s.pan_deg : std::min(pan0_, s.pan_deg),
+        tilt0_ = first ? s.tilt_deg : std::min(tilt0_, s.tilt_deg);
         first = false;
       }
     for (const auto& s : c.samples)
@@ -83,7 +87,9 @@ class Grid {
     int max_pan = 0;
     for (const auto& [k, s] : cells_) max_pan = std::max(max_pan, static_cast<int>(k >> 20));
     const double turn = 360.0 / step_;
-    wrap_ = std::abs(turn - std::round(turn)) < 1e-9 && max_pan + 1 >= std::round(turn) ? static_cast<int>(std::round(turn)) : 0;
+    wrap_ = std::abs(turn - std::round(turn)) < 1e-9 && max_pan + 1 >= std::round(turn)
+                ? static_cast<int>(std::round(turn))
+                : 0;
   }
   // Catmull-Rom in pan and tilt over the 4 x 4 samples around (pan, tilt); bilinear over the 2 x 2 where the 4 x 4
   // is not all lit; false where those are not either.
@@ -103,7 +109,10 @@ class Grid {
     for (int a = 0; a < 4 && full; ++a)
       for (int c = 0; c < 4 && full; ++c) {
         const CalSample* s = at(i - 1 + a, j - 1 + c);
-        if (!s || !s->lit) { full = false; break; }
+        if (!s || !s->lit) {
+          full = false;
+          break;
+        }
         d += wu[a] * wv[c] * s->dir, b += wu[a] * wv[c] * s->brightness;
       }
     if (!full) {  // at the edge of what the heads reach (the floor, the table's ends): bilinear on the 2 x 2

@@ -82,8 +82,10 @@ TEST(Calibration, TheRecoveredMappingHitsTheTruthWithinHalfADegree) {
       }
     fall = hi / lo;
   }
-  std::printf("      %d of %d directions reached; aim error median %.3f, worst %.3f degrees; irradiance varies %.2fx, "
-              "corrected within %.2f%%\n", reached, asked, err[err.size() / 2], err.back(), fall, 100 * flat);
+  std::printf(
+      "      %d of %d directions reached; aim error median %.3f, worst %.3f degrees; irradiance varies %.2fx, "
+      "corrected within %.2f%%\n",
+      reached, asked, err[err.size() / 2], err.back(), fall, 100 * flat);
   EXPECT_EQ(reached, asked);  // theta 5-89: the whole upper hemisphere
   EXPECT_LT(err.back(), 0.5);
   EXPECT_LT(flat, 0.02);

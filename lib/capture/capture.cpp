@@ -13,16 +13,16 @@
 #include <set>
 #include <thread>
 
+#include "calib/aim.hpp"
+#include "capture/plan.hpp"
+#include "capture/shoot.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
+#include "device/gphoto.hpp"
 #include "hdr/bracket.hpp"
 #include "image/exr.hpp"
-#include "calib/aim.hpp"
-#include "device/gphoto.hpp"
-#include "capture/plan.hpp"
-#include "capture/shoot.hpp"
 #include "sphere/direction_set.hpp"
 
 namespace rf {
@@ -109,7 +109,8 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   for (size_t k = 0; k < order.size(); ++k) {
     progress.update(k);
     const int id = order[k];
-    if (!index.count(id)) throw Error(req.plan, "shots", "names id " + std::to_string(id) + ", which " + req.set_path + " has not");
+    if (!index.count(id))
+      throw Error(req.plan, "shots", "names id " + std::to_string(id) + ", which " + req.set_path + " has not");
     const size_t i = index[id];
     const std::string image = req.images + "/" + std::to_string(id) + ".exr";
     // a real or exec camera gives its own size; the manifest checks that it kept it
@@ -126,7 +127,8 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
         try {
           a = aim_rig(rig, req.rig, cal, req.calibration, state, set.dirs[i], kernel, head);
         } catch (const Error& e) {  // name the direction: the set is what the user looks at
-          throw Error(req.set_path, "directions", "id " + std::to_string(id) + ": " + e.reason() + " (" + e.file() + ")");
+          throw Error(req.set_path, "directions",
+                      "id " + std::to_string(id) + ": " + e.reason() + " (" + e.file() + ")");
         }
         link.send(state.universe);  // the state is written only once the frame is out
         state.sequence = link.sequence();
@@ -137,11 +139,13 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
         first_aim = false;
         if (target.kind != DmxTarget::sim) wait_s(settle);
         if (req.dry_run) {
-          std::printf("%s: id %d: theta %.2f phi %.2f deg: %s pan %.2f tilt %.2f deg, iris %.0f%%%s, %s %.2f s (dry run: "
-                      "no shutter)\n", tool.c_str(), id, theta_of(set.dirs[i]) * 180 / M_PI, phi_of(set.dirs[i]) * 180 / M_PI,
-                      rig.heads[a.head].name.c_str(), state.heads[a.head].pan_deg, state.heads[a.head].tilt_deg,
-                      a.record["iris_percent"].get<double>(), a.record["frost"].get<bool>() ? ", frost" : "",
-                      target.kind == DmxTarget::sim ? "would wait" : "waited", settle);
+          std::printf(
+              "%s: id %d: theta %.2f phi %.2f deg: %s pan %.2f tilt %.2f deg, iris %.0f%%%s, %s %.2f s (dry run: "
+              "no shutter)\n",
+              tool.c_str(), id, theta_of(set.dirs[i]) * 180 / M_PI, phi_of(set.dirs[i]) * 180 / M_PI,
+              rig.heads[a.head].name.c_str(), state.heads[a.head].pan_deg, state.heads[a.head].tilt_deg,
+              a.record["iris_percent"].get<double>(), a.record["frost"].get<bool>() ? ", frost" : "",
+              target.kind == DmxTarget::sim ? "would wait" : "waited", settle);
           std::fflush(stdout);
           continue;
         }
@@ -156,17 +160,27 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       sr.exposures_s = req.exposures_s;
       if (sim && !rigless) sr.rig = req.rig, sr.rig_state = req.state;
       std::vector<std::string> added;
-      const Shot shot = shoot_until_unclipped([&](const ShotRequest& r) {
-        link.check();  // a frame that lapsed during the settle or an earlier exposure: the light is not known
-        return gphoto ? gphoto_shoot(req.camera, r) : shoot(req.camera, r);
-      }, sr, req.min_exposure_s, &added);
+      const Shot shot = shoot_until_unclipped(
+          [&](const ShotRequest& r) {
+            link.check();  // a frame that lapsed during the settle or an earlier exposure: the light is not known
+            return gphoto ? gphoto_shoot(req.camera, r) : shoot(req.camera, r);
+          },
+          sr, req.min_exposure_s, &added);
       link.check();
       if (!added.empty()) extended.push_back(id);
       json frames = json::array();
-      for (const auto& f : shot.frames) frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
-      json doc{{"schema", "rf/bracket/1"}, {"camera", req.camera}, {"id", id}, {"kernel", kernel},
-               {"theta_rad", theta_of(shot.lit_dir)}, {"phi_rad", phi_of(shot.lit_dir)}, {"frames", frames}};
-      doc["producer"] = producer(tool, args, rigless ? std::vector<std::string>{req.set_path} : std::vector<std::string>{req.set_path, aim_path});
+      for (const auto& f : shot.frames)
+        frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
+      json doc{{"schema", "rf/bracket/1"},
+               {"camera", req.camera},
+               {"id", id},
+               {"kernel", kernel},
+               {"theta_rad", theta_of(shot.lit_dir)},
+               {"phi_rad", phi_of(shot.lit_dir)},
+               {"frames", frames}};
+      doc["producer"] =
+          producer(tool, args,
+                   rigless ? std::vector<std::string>{req.set_path} : std::vector<std::string>{req.set_path, aim_path});
       write_manifest(bracket_path, doc, "bracket");
       ++taken;
     }
@@ -182,13 +196,15 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   }
   progress.update(order.size());
   if (!extended.empty())
-    std::fprintf(stderr, "%s: %zu of %d brackets went on below the shortest exposure given, down to at most %g ms, where "
-                         "highlights saturated (ids %s)\n", tool.c_str(), extended.size(), taken, req.min_exposure_s * 1000,
-                 ids_list(extended).c_str());
+    std::fprintf(stderr,
+                 "%s: %zu of %d brackets went on below the shortest exposure given, down to at most %g ms, where "
+                 "highlights saturated (ids %s)\n",
+                 tool.c_str(), extended.size(), taken, req.min_exposure_s * 1000, ids_list(extended).c_str());
   if (!clipped.empty())
-    std::fprintf(stderr, "%s: %zu of %d images have pixels saturated in every frame (ids %s): their highlights are clipped; "
-                         "allow shorter exposures (MIN_EXPOSURE_MS) or stop the lens down\n", tool.c_str(), clipped.size(),
-                 merged, ids_list(clipped).c_str());
+    std::fprintf(stderr,
+                 "%s: %zu of %d images have pixels saturated in every frame (ids %s): their highlights are clipped; "
+                 "allow shorter exposures (MIN_EXPOSURE_MS) or stop the lens down\n",
+                 tool.c_str(), clipped.size(), merged, ids_list(clipped).c_str());
   if (req.dry_run || !req.merge || req.record.empty()) return;
   // the manifest, last: its presence means every image is there
   json images = json::array();
@@ -198,17 +214,23 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
     const auto [iw, ih] = exr_size(file);
     if (i == 0) w = iw, h = ih;
     if (iw != w || ih != h)
-      throw Error(file, "", "is " + std::to_string(iw) + "x" + std::to_string(ih) + ", the first image " + std::to_string(w) +
-                                "x" + std::to_string(h) + ": the camera changed its size mid-session");
+      throw Error(file, "",
+                  "is " + std::to_string(iw) + "x" + std::to_string(ih) + ", the first image " + std::to_string(w) +
+                      "x" + std::to_string(h) + ": the camera changed its size mid-session");
     json e{{"id", set.ids[i]}, {"file", file}, {"theta_rad", theta_of(set.dirs[i])}, {"phi_rad", phi_of(set.dirs[i])}};
     if (!set.kernels[i].empty()) e["kernel"] = set.kernels[i];
     images.push_back(e);
   }
-  json doc{{"schema", "rf/capture/1"}, {"camera", rigless ? "hdr-" + req.camera : "rig:" + req.camera + " (dmx " + req.dmx + ")"},
-           {"kernel", set.kernels.empty() || set.kernels[0].empty() ? "narrow" : set.kernels[0]}, {"width", w}, {"height", h},
-           {"set", req.set_path}, {"images", images}};
-  doc["producer"] = producer(tool, args, rigless ? std::vector<std::string>{req.set_path, req.response}
-                                                 : std::vector<std::string>{req.set_path, req.rig, req.calibration, req.response});
+  json doc{{"schema", "rf/capture/1"},
+           {"camera", rigless ? "hdr-" + req.camera : "rig:" + req.camera + " (dmx " + req.dmx + ")"},
+           {"kernel", set.kernels.empty() || set.kernels[0].empty() ? "narrow" : set.kernels[0]},
+           {"width", w},
+           {"height", h},
+           {"set", req.set_path},
+           {"images", images}};
+  doc["producer"] = producer(tool, args,
+                             rigless ? std::vector<std::string>{req.set_path, req.response}
+                                     : std::vector<std::string>{req.set_path, req.rig, req.calibration, req.response});
   write_manifest(req.record, doc, "capture");
 }
 

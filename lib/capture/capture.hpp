@@ -18,19 +18,21 @@ struct CaptureRequest {
   std::string shots = "shots";    // <shots>/<id>/{aim,bracket}.json and the frames
   std::string record;             // rf/capture/1, written last ("" = none, as for --no-merge)
   std::string plan;               // rf/plan/1 kept beside the record: the order (made when missing)
-  std::string rig = "rig/rig.json", calibration = "calibration.json", state = "rig-state.json";  // rig "": no heads
-                                  // to aim, the camera lights the direction itself (no plan, no DMX, brightness 1)
+  std::string rig = "rig/rig.json", calibration = "calibration.json",
+              state =
+                  "rig-state.json";  // rig "": no heads
+                                     // to aim, the camera lights the direction itself (no plan, no DMX, brightness 1)
   std::string response = "response.json";
   std::string lock = "rig.lock";
-  std::string camera = "sim";     // sim[:SCENE] (the virtual rig as DMX left it), exec:CMD, gphoto2[:MODEL@PORT]
+  std::string camera = "sim";  // sim[:SCENE] (the virtual rig as DMX left it), exec:CMD, gphoto2[:MODEL@PORT]
   std::string dmx = "sim";
-  double keep_alive_s = 1;        // network DMX: resend the frame this often (0: never)
+  double keep_alive_s = 1;  // network DMX: resend the frame this often (0: never)
   std::vector<double> exposures_s{0.02, 0.08, 0.2, 1.0};
   double min_exposure_s = 0.00025;
-  int width = 64, height = 64;    // sim: the frames' size (exec and gphoto2 cameras give their own)
+  int width = 64, height = 64;  // sim: the frames' size (exec and gphoto2 cameras give their own)
   CameraModel camera_model;
   bool merge = true;
-  bool dry_run = false;           // plan, aim and wait, print each aim: no shutter, no file but the rig state
+  bool dry_run = false;  // plan, aim and wait, print each aim: no shutter, no file but the rig state
 };
 
 // The rig's lock, held while the object lives (flock: released by the kernel when the process ends, however it

@@ -49,7 +49,8 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
   if (!sim && !gphoto && req.camera.rfind("exec:", 0) != 0)
     throw UsageError("--camera", "is \"" + req.camera + "\"; expected sim, exec:CMD or gphoto2[:MODEL@PORT]");
   const bool bracketed = !req.exposures_s.empty();
-  if (sim && bracketed) throw UsageError("--exposures-ms", "the virtual fish-eye takes one linear photograph: no bracket");
+  if (sim && bracketed)
+    throw UsageError("--exposures-ms", "the virtual fish-eye takes one linear photograph: no bracket");
   if (gphoto && !bracketed) throw UsageError("--camera", "gphoto2 takes brackets: give --exposures-ms");
   const bool merge = !bracketed || !req.response.empty();
   const DmxTarget target = parse_dmx_target(req.dmx);
@@ -74,7 +75,8 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
         // the head where its channels put it (16-bit steps), as the photograph records it
         RigState aimed = state;
         double settle = aim_head_at(rig, aimed, static_cast<int>(h), p, t, "narrow");
-        list.push_back({{"head", h}, {"pan_deg", aimed.heads[h].pan_deg}, {"tilt_deg", aimed.heads[h].tilt_deg}, {"file", file}});
+        list.push_back(
+            {{"head", h}, {"pan_deg", aimed.heads[h].pan_deg}, {"tilt_deg", aimed.heads[h].tilt_deg}, {"file", file}});
         const int want = sim || !bracketed ? req.size : side;  // a real camera gives its own size, the first sets it
         if (merge && keep_existing_image(tool, file, want, want)) {
           if (!side) side = exr_size(file).first;
@@ -89,9 +91,10 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
           if (first && link.may_have_lapsed()) settle = std::max(settle, worst_travel_s(rig));
           first = false;
           if (target.kind != DmxTarget::sim) std::this_thread::sleep_for(std::chrono::duration<double>(settle));
-          const std::vector<std::pair<std::string, std::string>> env{
-              {"RF_HEAD", rig.heads[h].name}, {"RF_PAN_DEG", to_str(state.heads[h].pan_deg)},
-              {"RF_TILT_DEG", to_str(state.heads[h].tilt_deg)}, {"RF_SIZE", std::to_string(req.size)}};
+          const std::vector<std::pair<std::string, std::string>> env{{"RF_HEAD", rig.heads[h].name},
+                                                                     {"RF_PAN_DEG", to_str(state.heads[h].pan_deg)},
+                                                                     {"RF_TILT_DEG", to_str(state.heads[h].tilt_deg)},
+                                                                     {"RF_SIZE", std::to_string(req.size)}};
           if (sim) {
             write_exr(file, fisheye_as_left(req.rig, req.state, req.size), PixelFormat::half);
           } else if (!bracketed) {
@@ -100,33 +103,42 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
             Image img = read_exr(tmp);
             std::remove(tmp.c_str());
             if (img.width != req.size || img.height != req.size)
-              throw Error(req.camera.substr(5), "", "photographed " + std::to_string(img.width) + "x" +
-                                                        std::to_string(img.height) + ", not the --size " +
-                                                        std::to_string(req.size) + " square asked for");
+              throw Error(req.camera.substr(5), "",
+                          "photographed " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                              ", not the --size " + std::to_string(req.size) + " square asked for");
             write_exr(file, img, PixelFormat::half);
           } else {
             std::filesystem::create_directories(dir, ec);
             if (ec) throw Error(dir, "", "cannot create the folder: " + ec.message());
             ShotRequest sr;
             sr.out_dir = dir, sr.exposures_s = req.exposures_s;
-            const Shot shot = shoot_until_unclipped([&](const ShotRequest& r) {
-              link.check();  // a frame that lapsed during the settle or an earlier exposure: the light is not known
-              if (gphoto) return gphoto_shoot(req.camera, r);
-              Shot s;
-              for (size_t k = 0; k < r.exposures_s.size(); ++k) {
-                const int n = r.first_frame + static_cast<int>(k);
-                const std::string frame = dir + "/frame-" + std::to_string(n) + ".png";
-                auto e = env;
-                e.push_back({"RF_EXPOSURE_S", to_str(r.exposures_s[k])}), e.push_back({"RF_FRAME", std::to_string(n)});
-                run_exec_camera(req.camera.substr(5), e, frame, what + ", the frame of " + to_str(r.exposures_s[k]) + " s");
-                s.frames.push_back({frame, r.exposures_s[k], exposure_label(r.exposures_s[k])});
-              }
-              return s;
-            }, sr, req.min_exposure_s, nullptr);
+            const Shot shot = shoot_until_unclipped(
+                [&](const ShotRequest& r) {
+                  link.check();  // a frame that lapsed during the settle or an earlier exposure: the light is not known
+                  if (gphoto) return gphoto_shoot(req.camera, r);
+                  Shot s;
+                  for (size_t k = 0; k < r.exposures_s.size(); ++k) {
+                    const int n = r.first_frame + static_cast<int>(k);
+                    const std::string frame = dir + "/frame-" + std::to_string(n) + ".png";
+                    auto e = env;
+                    e.push_back({"RF_EXPOSURE_S", to_str(r.exposures_s[k])}),
+                        e.push_back({"RF_FRAME", std::to_string(n)});
+                    run_exec_camera(req.camera.substr(5), e, frame,
+                                    what + ", the frame of " + to_str(r.exposures_s[k]) + " s");
+                    s.frames.push_back({frame, r.exposures_s[k], exposure_label(r.exposures_s[k])});
+                  }
+                  return s;
+                },
+                sr, req.min_exposure_s, nullptr);
             json frames = json::array();
-            for (const auto& f : shot.frames) frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
-            json doc{{"schema", "rf/bracket/1"}, {"camera", req.camera}, {"head", rig.heads[h].name},
-                     {"pan_deg", state.heads[h].pan_deg}, {"tilt_deg", state.heads[h].tilt_deg}, {"frames", frames}};
+            for (const auto& f : shot.frames)
+              frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
+            json doc{{"schema", "rf/bracket/1"},
+                     {"camera", req.camera},
+                     {"head", rig.heads[h].name},
+                     {"pan_deg", state.heads[h].pan_deg},
+                     {"tilt_deg", state.heads[h].tilt_deg},
+                     {"frames", frames}};
             doc["producer"] = producer(tool, args, {req.rig});
             write_manifest(bracket_path, doc, "bracket");
           }
@@ -138,8 +150,9 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
             return merge_bracket(bracket_path, read_bracket(bracket_path), response, 1.0, &st);
           }));
           if (side && img.width != side)
-            throw Error(bracket_path, "", "merges to " + std::to_string(img.width) + " pixels square, the first photograph " +
-                                              std::to_string(side) + ": the camera changed its size mid-calibration");
+            throw Error(bracket_path, "",
+                        "merges to " + std::to_string(img.width) + " pixels square, the first photograph " +
+                            std::to_string(side) + ": the camera changed its size mid-calibration");
           side = img.width;
           write_exr(file, img, PixelFormat::half);
         } else if (!side && merge) {
@@ -149,11 +162,17 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
   if (!merge) return;  // brackets only: the response is recovered from them first
   json heads = json::array();
   for (const auto& hd : rig.heads) heads.push_back(hd.name);
-  json doc{{"schema", "rf/photos/1"}, {"camera", sim ? "sim:fisheye" : req.camera}, {"projection", "fisheye"},
-           {"heads", heads}, {"lens_radius_px", req.lens_radius * side}, {"step_deg", req.step_deg},
-           {"dmx", req.dmx}, {"photos", list}};
+  json doc{{"schema", "rf/photos/1"},
+           {"camera", sim ? "sim:fisheye" : req.camera},
+           {"projection", "fisheye"},
+           {"heads", heads},
+           {"lens_radius_px", req.lens_radius * side},
+           {"step_deg", req.step_deg},
+           {"dmx", req.dmx},
+           {"photos", list}};
   if (bracketed) doc["response"] = req.response;
-  doc["producer"] = producer(tool, args, bracketed ? std::vector<std::string>{req.rig, req.response} : std::vector<std::string>{req.rig});
+  doc["producer"] = producer(
+      tool, args, bracketed ? std::vector<std::string>{req.rig, req.response} : std::vector<std::string>{req.rig});
   write_manifest(req.out_dir + "/photos.json", doc, "photos");
 }
 

@@ -20,11 +20,11 @@ struct FisheyeRequest {
   double keep_alive_s = 1;  // network DMX: resend the frame this often (0: never)
   double step_deg = 10;
   double pan_from_deg = 0, pan_to_deg = 350, tilt_from_deg = 135, tilt_to_deg = 265;
-  int size = 192;                     // sim and exec: the photograph's size in pixels (square)
-  double lens_radius = 0.4;           // from the centre to 90 degrees, as a fraction of the photograph's side
-  std::vector<double> exposures_s;    // empty: one linear photograph; else a bracket of these per photograph
-  double min_exposure_s = 0.00025;    // while the shortest frame still saturates, one a quarter as long, down to this
-  std::string response;               // the fish-eye camera's response (rf/response/1); "" with brackets: take only
+  int size = 192;                   // sim and exec: the photograph's size in pixels (square)
+  double lens_radius = 0.4;         // from the centre to 90 degrees, as a fraction of the photograph's side
+  std::vector<double> exposures_s;  // empty: one linear photograph; else a bracket of these per photograph
+  double min_exposure_s = 0.00025;  // while the shortest frame still saturates, one a quarter as long, down to this
+  std::string response;             // the fish-eye camera's response (rf/response/1); "" with brackets: take only
 };
 
 // Aims, shoots and (unless only brackets are asked for) merges every photograph not yet there, then photos.json

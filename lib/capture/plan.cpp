@@ -29,10 +29,11 @@ std::vector<Option> options(const RigCalibration& c, const Rig& rig, const Vec3&
     out.push_back({rh, a.pan_deg, a.tilt_deg, a.brightness});
     best = std::max(best, a.brightness);
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [&](const Option& o) { return o.brightness < 0.5 * best; }), out.end());
+  out.erase(std::remove_if(out.begin(), out.end(), [&](const Option& o) { return o.brightness < 0.5 * best; }),
+            out.end());
   if (out.empty())
-    throw Error("", "directions[" + std::to_string(index) + "]", "no head reaches theta " +
-                                       std::to_string(theta_of(d) * 180 / M_PI) + " degrees");
+    throw Error("", "directions[" + std::to_string(index) + "]",
+                "no head reaches theta " + std::to_string(theta_of(d) * 180 / M_PI) + " degrees");
   return out;
 }
 
@@ -66,9 +67,9 @@ std::vector<PlanShot> plan_as_given(const RigCalibration& c, const Rig& rig, con
   std::vector<std::pair<int, Option>> seq;
   for (size_t i = 0; i < dirs.size(); ++i) {
     const auto opts = options(c, rig, dirs[i], i);
-    seq.push_back({static_cast<int>(i), *std::max_element(opts.begin(), opts.end(), [](const Option& a, const Option& b) {
-                     return a.brightness < b.brightness;
-                   })});
+    seq.push_back({static_cast<int>(i),
+                   *std::max_element(opts.begin(), opts.end(),
+                                     [](const Option& a, const Option& b) { return a.brightness < b.brightness; })});
   }
   return replay(rig, seq, start);
 }
@@ -104,8 +105,10 @@ std::vector<PlanShot> plan_ordered(const RigCalibration& c, const Rig& rig, cons
         std::reverse(seq.begin() + a, seq.begin() + b + 1);
         const std::vector<PlanShot> p = replay(rig, seq, start);
         const double c2 = total_move(p);
-        if (c2 < cost - 1e-9) cost = c2, cur = p, better = true;
-        else std::reverse(seq.begin() + a, seq.begin() + b + 1);
+        if (c2 < cost - 1e-9)
+          cost = c2, cur = p, better = true;
+        else
+          std::reverse(seq.begin() + a, seq.begin() + b + 1);
       }
   }
   return cur;
@@ -121,7 +124,9 @@ namespace {
 json cost_json(const PlanCost& c) {
   return {{"move_s", c.move_s}, {"exposure_s", c.exposure_s}, {"download_s", c.download_s}, {"total_s", c.total()}};
 }
-void add(PlanCost& a, const PlanCost& b) { a.move_s += b.move_s, a.exposure_s += b.exposure_s, a.download_s += b.download_s; }
+void add(PlanCost& a, const PlanCost& b) {
+  a.move_s += b.move_s, a.exposure_s += b.exposure_s, a.download_s += b.download_s;
+}
 }  // namespace
 
 json plan_document(const DirectionSet& set, const std::string& set_path, const RigCalibration& cal, const Rig& rig,
@@ -130,11 +135,13 @@ json plan_document(const DirectionSet& set, const std::string& set_path, const R
   std::map<int, std::vector<size_t>> groups;
   for (size_t i = 0; i < set.ids.size(); ++i) {
     const int it = scope.by_iteration ? set.inserted[i] : 0;
-    if ((scope.only_iteration < 0 || set.inserted[i] == scope.only_iteration) && (scope.missing.empty() || !file_exists(scope.missing + "/" + std::to_string(set.ids[i]) + ".exr")))
+    if ((scope.only_iteration < 0 || set.inserted[i] == scope.only_iteration) &&
+        (scope.missing.empty() || !file_exists(scope.missing + "/" + std::to_string(set.ids[i]) + ".exr")))
       groups[it].push_back(i);
   }
   if (groups.empty() && !scope.missing.empty()) groups[0];  // every image there: nothing to plan
-  if (groups.empty()) throw Error(set_path, "directions", "has none of iteration " + std::to_string(scope.only_iteration));
+  if (groups.empty())
+    throw Error(set_path, "directions", "has none of iteration " + std::to_string(scope.only_iteration));
   RigState given_state = state;
   PlanCost given, ordered;
   json shots = json::array();
@@ -144,16 +151,25 @@ json plan_document(const DirectionSet& set, const std::string& set_path, const R
     const auto g = with_file(set_path, [&] { return plan_as_given(cal, rig, dirs, given_state); });
     const auto o = with_file(set_path, [&] { return plan_ordered(cal, rig, dirs, state); });
     add(given, plan_cost(g, times)), add(ordered, plan_cost(o, times));
-    for (const auto& s : g) given_state.heads[s.head].pan_deg = s.pan_deg, given_state.heads[s.head].tilt_deg = s.tilt_deg;
+    for (const auto& s : g)
+      given_state.heads[s.head].pan_deg = s.pan_deg, given_state.heads[s.head].tilt_deg = s.tilt_deg;
     for (const auto& s : o) {
       state.heads[s.head].pan_deg = s.pan_deg, state.heads[s.head].tilt_deg = s.tilt_deg;
-      shots.push_back({{"id", set.ids[idx[s.index]]}, {"iteration", set.inserted[idx[s.index]]}, {"head", rig.heads[s.head].name},
-                       {"pan_deg", s.pan_deg}, {"tilt_deg", s.tilt_deg}, {"move_s", s.move_s}});
+      shots.push_back({{"id", set.ids[idx[s.index]]},
+                       {"iteration", set.inserted[idx[s.index]]},
+                       {"head", rig.heads[s.head].name},
+                       {"pan_deg", s.pan_deg},
+                       {"tilt_deg", s.tilt_deg},
+                       {"move_s", s.move_s}});
     }
   }
-  json doc{{"schema", "rf/plan/1"}, {"set", set_path}, {"groups", groups.size()}, {"shots", shots},
-               {"as_given", cost_json(given)}, {"ordered", cost_json(ordered)},
-               {"per_bracket", {{"exposure_s", times.exposure_s}, {"download_s", times.download_s}}}};
+  json doc{{"schema", "rf/plan/1"},
+           {"set", set_path},
+           {"groups", groups.size()},
+           {"shots", shots},
+           {"as_given", cost_json(given)},
+           {"ordered", cost_json(ordered)},
+           {"per_bracket", {{"exposure_s", times.exposure_s}, {"download_s", times.download_s}}}};
   return doc;
 }
 

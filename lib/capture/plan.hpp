@@ -5,11 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "core/manifest.hpp"
-#include "sphere/direction_set.hpp"
-
 #include "calib/calibration.hpp"
+#include "core/manifest.hpp"
 #include "device/rig_setup.hpp"
+#include "sphere/direction_set.hpp"
 
 namespace rf {
 
@@ -41,9 +40,9 @@ PlanCost plan_cost(const std::vector<PlanShot>& p, const CaptureTimes& t);
 
 // Which directions of a set a plan takes, and how.
 struct PlanScope {
-  int only_iteration = -1;   // only the directions this iteration inserted (-1: all)
-  std::string missing;       // only those without an image <missing>/<id>.exr yet ("" = all)
-  bool by_iteration = false; // each iteration's directions in turn, as an adaptive session takes them
+  int only_iteration = -1;    // only the directions this iteration inserted (-1: all)
+  std::string missing;        // only those without an image <missing>/<id>.exr yet ("" = all)
+  bool by_iteration = false;  // each iteration's directions in turn, as an adaptive session takes them
 };
 // rf/plan/1 without its producer: the shots in order (id, iteration, head, pan, tilt, move), the rig time as given
 // and ordered. Errors name set_path.

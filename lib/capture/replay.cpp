@@ -67,7 +67,8 @@ LpRead read_lp(const std::string& path, bool strict) {
     // the last three fields are the vector; what comes before them, spaces and all, is the file
     std::vector<size_t> starts;
     for (size_t i = 0; i < line.size(); ++i)
-      if (!std::isspace(static_cast<unsigned char>(line[i])) && (i == 0 || std::isspace(static_cast<unsigned char>(line[i - 1]))))
+      if (!std::isspace(static_cast<unsigned char>(line[i])) &&
+          (i == 0 || std::isspace(static_cast<unsigned char>(line[i - 1]))))
         starts.push_back(i);
     double x = 0, y = 0, z = 0;
     auto field = [&](size_t k) {
@@ -108,7 +109,8 @@ LpRead read_lp(const std::string& path, bool strict) {
     }
     for (size_t k = 0; k < r.entries.size(); ++k)
       if ((r.entries[k].dir - e.dir).norm() < separation)
-        throw Error(path, where, "the same direction as line " + std::to_string(r.lines[k]) + " (" + r.entries[k].file + ")");
+        throw Error(path, where,
+                    "the same direction as line " + std::to_string(r.lines[k]) + " (" + r.entries[k].file + ")");
     const std::string image = !e.file.empty() && e.file[0] == '/' ? e.file : dir + "/" + e.file;
     if (!file_exists(image)) {
       if (strict) throw Error(path, where, "image " + image + " does not exist");
@@ -122,9 +124,11 @@ LpRead read_lp(const std::string& path, bool strict) {
   if (count < 0) throw Error(path, "", "empty: expected the number of images on the first line");
   const long listed = static_cast<long>(r.entries.size() + missing.size());
   if (listed != count) {
-    const std::string msg = "line " + std::to_string(count_line) + " says " + std::to_string(count) + " images, the file lists " +
-                            std::to_string(listed);
-    if (strict) throw Error(path, "line " + std::to_string(count_line), "says " + std::to_string(count) + " images, the file lists " + std::to_string(listed));
+    const std::string msg = "line " + std::to_string(count_line) + " says " + std::to_string(count) +
+                            " images, the file lists " + std::to_string(listed);
+    if (strict)
+      throw Error(path, "line " + std::to_string(count_line),
+                  "says " + std::to_string(count) + " images, the file lists " + std::to_string(listed));
     r.notes.push_back(path + ": " + msg + ": the " + std::to_string(listed) + " listed are read");
   }
   if (normalised) {
@@ -147,8 +151,9 @@ LpRead read_lp(const std::string& path, bool strict) {
       ls += (k ? ", " : "") + std::to_string(missing[k]) + " " + missing_files[k];
     if (missing.size() > 5) ls += ", ...";
     r.notes.push_back(path + ": " + std::to_string(missing.size()) + " image" + (missing.size() > 1 ? "s" : "") +
-                      " missing (line" + (missing.size() > 1 ? "s " : " ") + ls + "): " + (missing.size() > 1 ? "those" : "that") +
-                      " light" + (missing.size() > 1 ? "s are" : " is") + " left out");
+                      " missing (line" + (missing.size() > 1 ? "s " : " ") + ls +
+                      "): " + (missing.size() > 1 ? "those" : "that") + " light" +
+                      (missing.size() > 1 ? "s are" : " is") + " left out");
   }
   if (outside)
     r.notes.push_back(path + ": " + std::to_string(outside) + " image" + (outside > 1 ? "s are" : " is") +
@@ -217,14 +222,19 @@ std::vector<int> answer_requests(const DenseSource& s, const DirectionSet& set, 
     if (sid < 0) continue;
     const std::string field = "directions[" + std::to_string(i) + "].source_id";
     const int k = source_index(s, sid);
-    if (k < 0) throw Error(where, field, "is " + std::to_string(sid) + ", which " + s.root + " does not hold: the set was made for another source");
+    if (k < 0)
+      throw Error(
+          where, field,
+          "is " + std::to_string(sid) + ", which " + s.root + " does not hold: the set was made for another source");
     if (angle_between(s.dirs[k], set.dirs[i]) > 1e-6)
-      throw Error(where, field, "is " + std::to_string(sid) + ", whose direction in " + s.root + " is " +
-                                    std::to_string(angle_between(s.dirs[k], set.dirs[i]) * 180 / M_PI) +
-                                    " degrees from this one: the set was made for another source");
+      throw Error(where, field,
+                  "is " + std::to_string(sid) + ", whose direction in " + s.root + " is " +
+                      std::to_string(angle_between(s.dirs[k], set.dirs[i]) * 180 / M_PI) +
+                      " degrees from this one: the set was made for another source");
     if (used_by[k] >= 0)
-      throw Error(where, field, "is " + std::to_string(sid) + ", as for id " + std::to_string(set.ids[used_by[k]]) +
-                                    ": a source image answers one direction of a field");
+      throw Error(where, field,
+                  "is " + std::to_string(sid) + ", as for id " + std::to_string(set.ids[used_by[k]]) +
+                      ": a source image answers one direction of a field");
     used_by[k] = static_cast<int>(i), answer[i] = k;
   }
   for (size_t i = 0; i < n; ++i) {
@@ -239,9 +249,12 @@ std::vector<int> answer_requests(const DenseSource& s, const DirectionSet& set, 
     if (best < 0) {
       size_t open = 0;
       for (size_t k = 0; k < s.dirs.size(); ++k) open += allowed.empty() || allowed[k];
-      throw Error(where, "", "asks for " + std::to_string(n) + " directions; the source has " + std::to_string(open) +
-                                 (open < s.ids.size() ? " of its " + std::to_string(s.ids.size()) + " to answer from (the rest held out)" : " to answer from") +
-                                 ", each used once: ask for fewer" + (open < s.ids.size() ? " or hold less out (REF_FRACTION)" : ""));
+      throw Error(
+          where, "",
+          "asks for " + std::to_string(n) + " directions; the source has " + std::to_string(open) +
+              (open < s.ids.size() ? " of its " + std::to_string(s.ids.size()) + " to answer from (the rest held out)"
+                                   : " to answer from") +
+              ", each used once: ask for fewer" + (open < s.ids.size() ? " or hold less out (REF_FRACTION)" : ""));
     }
     used_by[best] = static_cast<int>(i), answer[i] = best;
   }
@@ -255,7 +268,9 @@ std::vector<char> pool_mask(const DenseSource& s, const DirectionSet& pool, cons
     const int k = source_index(s, pool.source_id(i));
     if (pool.source_id(i) < 0) throw Error(where, field, "is missing: a pool names the source entry of each direction");
     if (k < 0 || angle_between(s.dirs[k], pool.dirs[i]) > 1e-6)
-      throw Error(where, field, "is " + std::to_string(pool.source_id(i)) + ", not a direction of " + s.root + ": the pool was drawn from another source");
+      throw Error(where, field,
+                  "is " + std::to_string(pool.source_id(i)) + ", not a direction of " + s.root +
+                      ": the pool was drawn from another source");
     mask[k] = 1;
   }
   return mask;
@@ -284,11 +299,14 @@ SourceSplit split_source(const DenseSource& src, double fraction, unsigned seed,
     s.source_ids.push_back(src.ids[k]);
   }
   if (out.pool.ids.size() < 3)
-    throw Error(where, "", "leaves " + std::to_string(out.pool.ids.size()) + " directions for the field; use a smaller --ref-fraction");
+    throw Error(
+        where, "",
+        "leaves " + std::to_string(out.pool.ids.size()) + " directions for the field; use a smaller --ref-fraction");
   return out;
 }
 
-Snapped snap_set(const DenseSource& src, const DirectionSet& request, const std::vector<char>& allowed, const std::string& where) {
+Snapped snap_set(const DenseSource& src, const DirectionSet& request, const std::vector<char>& allowed,
+                 const std::string& where) {
   Snapped r{request};
   DirectionSet& set = r.set;
   const std::vector<int> k = answer_requests(src, set, allowed, where);
@@ -313,7 +331,7 @@ Image read_source_image(const DenseSource& s, int i) {
     double saturation = 0;
     if (is_linear_frame(f)) {
       img = read_linear_frame(f, &saturation);  // 16-bit: linear
-    } else {  // 8-bit PNG: sRGB, as an RTI capture's JPEG
+    } else {                                    // 8-bit PNG: sRGB, as an RTI capture's JPEG
       const Image8 codes = read_png(f);
       img.width = codes.width, img.height = codes.height;
       img.rgb.resize(codes.rgb.size());

@@ -71,7 +71,8 @@ struct Snapped {
   int far = 0;
   double worst_rad = 0, spacing_rad = 0;
 };
-Snapped snap_set(const DenseSource& s, const DirectionSet& request, const std::vector<char>& allowed, const std::string& where);
+Snapped snap_set(const DenseSource& s, const DirectionSet& request, const std::vector<char>& allowed,
+                 const std::string& where);
 
 // The recorded image: OpenEXR as it is; 16-bit PNG and TIFF linear (0-65535 for 0-1); 8-bit JPEG and PNG decoded
 // to linear through the sRGB curve.

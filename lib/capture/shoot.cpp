@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "capture/replay.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "device/rig_setup.hpp"
 #include "hdr/bracket.hpp"
 #include "light/kernel.hpp"
-#include "capture/replay.hpp"
-#include "device/rig_setup.hpp"
 #include "sim/scene.hpp"
 #include "sim/stage.hpp"
 
@@ -28,7 +28,8 @@ Shot expose_all(const Image& radiance, const ShotRequest& req) {
   s.lit_dir = req.dir;
   for (size_t k = 0; k < req.exposures_s.size(); ++k) {
     const std::string f = frame_path(req, k);
-    write_png(f, expose(radiance, req.exposures_s[k], req.camera, (static_cast<uint64_t>(req.id) << 16) + req.first_frame + k));
+    write_png(f, expose(radiance, req.exposures_s[k], req.camera,
+                        (static_cast<uint64_t>(req.id) << 16) + req.first_frame + k));
     s.frames.push_back({f, req.exposures_s[k], exposure_label(req.exposures_s[k])});
   }
   return s;
@@ -40,10 +41,18 @@ Shot shoot_exec(const std::string& cmd, const ShotRequest& req) {  // a PNG per 
   for (size_t k = 0; k < req.exposures_s.size(); ++k) {
     const std::string f = frame_path(req, k);
     const std::string tmp = f + ".exec.png";
-    auto num = [](double v) { char b[40]; std::snprintf(b, sizeof b, "%.17g", v); return std::string(b); };
-    run_exec_camera(cmd, {{"RF_THETA_RAD", num(theta_of(req.dir))}, {"RF_PHI_RAD", num(phi_of(req.dir))},
-                          {"RF_KERNEL", req.kernel}, {"RF_EXPOSURE_S", num(req.exposures_s[k])},
-                          {"RF_ID", std::to_string(req.id)}, {"RF_FRAME", std::to_string(req.first_frame + k)}},
+    auto num = [](double v) {
+      char b[40];
+      std::snprintf(b, sizeof b, "%.17g", v);
+      return std::string(b);
+    };
+    run_exec_camera(cmd,
+                    {{"RF_THETA_RAD", num(theta_of(req.dir))},
+                     {"RF_PHI_RAD", num(phi_of(req.dir))},
+                     {"RF_KERNEL", req.kernel},
+                     {"RF_EXPOSURE_S", num(req.exposures_s[k])},
+                     {"RF_ID", std::to_string(req.id)},
+                     {"RF_FRAME", std::to_string(req.first_frame + k)}},
                     tmp, "for the frame of " + exposure_label(req.exposures_s[k]) + " s");
     const Image8 frame = read_png(tmp);  // it must be a PNG; then it becomes the frame (atomically)
     std::remove(tmp.c_str());
@@ -84,8 +93,11 @@ void run_exec_camera(const std::string& cmd, const std::vector<std::pair<std::st
   const int rc = std::system(cmd.c_str());
   if (rc != 0 || !file_exists(out)) {
     std::remove(out.c_str());
-    throw Error(cmd, "", "the exec camera " + std::string(rc != 0 ? "failed (exit " + std::to_string(WEXITSTATUS(rc)) + ")"
-                                                                 : "wrote no frame at $RF_OUT") + " " + what);
+    throw Error(cmd, "",
+                "the exec camera " +
+                    std::string(rc != 0 ? "failed (exit " + std::to_string(WEXITSTATUS(rc)) + ")"
+                                        : "wrote no frame at $RF_OUT") +
+                    " " + what);
   }
 }
 
@@ -108,7 +120,8 @@ Shot shoot(const std::string& camera, const ShotRequest& req) {
     const std::string scene = camera == "sim" ? "bottle" : camera.substr(4);
     RenderOptions opt;
     opt.width = req.width, opt.height = req.height;
-    if (req.rig.empty()) return expose_all(render(make_scene(scene), Camera(), load_kernel(req.kernel), req.dir, opt), req);
+    if (req.rig.empty())
+      return expose_all(render(make_scene(scene), Camera(), load_kernel(req.kernel), req.dir, opt), req);
     // the virtual rig as DMX left it: the head that is on, through the hidden geometry
     const Stage stage = hidden_stage();
     const LitHead lit = lit_head(stage, req.rig, req.rig_state);
@@ -135,7 +148,8 @@ Shot shoot(const std::string& camera, const ShotRequest& req) {
     return s;
   }
   if (camera.rfind("exec:", 0) == 0) return shoot_exec(camera.substr(5), req);
-  throw Error("", "--camera", "is \"" + camera + "\"; expected sim[:SCENE], replay:PATH, exec:CMD or gphoto2[:MODEL@PORT]");
+  throw Error("", "--camera",
+              "is \"" + camera + "\"; expected sim[:SCENE], replay:PATH, exec:CMD or gphoto2[:MODEL@PORT]");
 }
 
 Shot shoot_until_unclipped(const std::function<Shot(const ShotRequest&)>& take, const ShotRequest& req,

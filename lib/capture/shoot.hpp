@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "sim/camera.hpp"
 #include "device/gphoto.hpp"
+#include "sim/camera.hpp"
 #include "sphere/direction.hpp"
 
 namespace rf {
@@ -26,7 +26,7 @@ struct ShotRequest {
   std::vector<double> exposures_s;
   std::string out_dir;  // frames: <out_dir>/frame-<k>.png, k counting from first_frame
   int first_frame = 0;
-  int id = 0;           // the direction's id: with the camera's seed, the noise of its frames
+  int id = 0;  // the direction's id: with the camera's seed, the noise of its frames
   int width = 64, height = 64;
   CameraModel camera;
 };
@@ -48,7 +48,8 @@ Shot shoot(const std::string& camera, const ShotRequest& req);
 Shot gphoto_shoot(const std::string& camera, const ShotRequest& req);
 
 // An exec camera's one picture: CMD runs with `env` and RF_OUT = `out` in its environment; a non-zero exit, or no
-// file at `out` ("wrote no frame"), is an error naming CMD and `what` ("for the frame of 1/50 s"), with nothing left at `out`.
+// file at `out` ("wrote no frame"), is an error naming CMD and `what` ("for the frame of 1/50 s"), with nothing left at
+// `out`.
 void run_exec_camera(const std::string& cmd, const std::vector<std::pair<std::string, std::string>>& env,
                      const std::string& out, const std::string& what);
 

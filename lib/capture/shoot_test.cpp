@@ -1,12 +1,13 @@
-#include <gtest/gtest.h>
+#include "capture/shoot.hpp"
+
 #include <gphoto2/gphoto2-result.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "sim/camera.hpp"
 #include "device/gphoto.hpp"
-#include "capture/shoot.hpp"
+#include "sim/camera.hpp"
 
 namespace rf {
 namespace {
@@ -32,10 +33,10 @@ TEST(Gphoto, ShutterLabelsAndTheNearestChoice) {
   EXPECT_TRUE(std::isnan(shutter_seconds("bulb")));
   EXPECT_TRUE(std::isnan(shutter_seconds("1/0")));
   const std::vector<std::string> choices{"bulb", "30", "1", "1/4", "1/13", "1/50", "1/60", "1/4000"};
-  EXPECT_EQ(nearest_shutter(choices, 0.02), 5);   // exact
+  EXPECT_EQ(nearest_shutter(choices, 0.02), 5);    // exact
   EXPECT_EQ(nearest_shutter(choices, 0.0185), 5);  // 1/50 is nearer than 1/60 in log time
   EXPECT_EQ(nearest_shutter(choices, 0.018), 6);   // and here 1/60 is
-  EXPECT_EQ(nearest_shutter(choices, 0.08), 4);   // 1/13 = 0.077
+  EXPECT_EQ(nearest_shutter(choices, 0.08), 4);    // 1/13 = 0.077
   EXPECT_EQ(nearest_shutter(choices, 1e-5), 7);
   EXPECT_EQ(nearest_shutter({"bulb", "auto"}, 0.02), -1);
 }
@@ -45,10 +46,22 @@ TEST(Gphoto, ABusyCameraIsRetriedThenGivenUp) {
   EXPECT_EQ(retry_busy([&] { return ++calls < 3 ? GP_ERROR_CAMERA_BUSY : GP_OK; }, 5, 1), GP_OK);
   EXPECT_EQ(calls, 3);
   calls = 0;
-  EXPECT_EQ(retry_busy([&] { ++calls; return GP_ERROR_CAMERA_BUSY; }, 4, 1), GP_ERROR_CAMERA_BUSY);
+  EXPECT_EQ(retry_busy(
+                [&] {
+                  ++calls;
+                  return GP_ERROR_CAMERA_BUSY;
+                },
+                4, 1),
+            GP_ERROR_CAMERA_BUSY);
   EXPECT_EQ(calls, 4);
   calls = 0;
-  EXPECT_EQ(retry_busy([&] { ++calls; return GP_ERROR_IO; }, 4, 1), GP_ERROR_IO);  // other errors: no retry
+  EXPECT_EQ(retry_busy(
+                [&] {
+                  ++calls;
+                  return GP_ERROR_IO;
+                },
+                4, 1),
+            GP_ERROR_IO);  // other errors: no retry
   EXPECT_EQ(calls, 1);
 }
 
@@ -82,7 +95,8 @@ TEST(Camera, ResponseNoiseAndSaturation) {
   EXPECT_NE(a.rgb, c.rgb);
   double mean = 0;
   for (uint8_t v : a.rgb) mean += v / 30000.0;
-  EXPECT_NEAR(mean, 255 * std::pow(0.1, 1 / 2.2), 0.3);  // 2.2% noise per pixel, 30000 pixels: 0.02 codes; 0.3 covers the curve's bend
+  EXPECT_NEAR(mean, 255 * std::pow(0.1, 1 / 2.2),
+              0.3);  // 2.2% noise per pixel, 30000 pixels: 0.02 codes; 0.3 covers the curve's bend
 }
 
 // A camera whose frames are one pixel of X = radiance * t, saturating at 255 above X = 1, and whose shortest shutter

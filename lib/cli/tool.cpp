@@ -33,7 +33,8 @@ bool as_number(const std::string& s, double& v) {
 
 // A message is one line: line breaks that came with input text (a file name, a JSON string) are shown as \n.
 std::string one_line(std::string s) {
-  for (size_t p = 0; (p = s.find_first_of("\r\n", p)) != std::string::npos;) s.replace(p, 1, s[p] == '\n' ? "\\n" : "\\r");
+  for (size_t p = 0; (p = s.find_first_of("\r\n", p)) != std::string::npos;)
+    s.replace(p, 1, s[p] == '\n' ? "\\n" : "\\r");
   return s;
 }
 }  // namespace
@@ -64,8 +65,7 @@ int Tool::run(int argc, char** argv, const std::function<void()>& body) {
         std::string t;
         while (std::getline(parts, t, ',')) {
           double v;
-          if (as_number(t, v) && !std::isfinite(v))
-            return o->get_name() + ": " + t + " is not a finite number";
+          if (as_number(t, v) && !std::isfinite(v)) return o->get_name() + ": " + t + " is not a finite number";
         }
       }
     for (const CLI::App* sub : a.get_subcommands({})) {
@@ -120,6 +120,5 @@ CLI::Validator non_negative() {
       },
       "NON-NEGATIVE");
 }
-
 
 }  // namespace rf

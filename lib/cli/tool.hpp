@@ -29,5 +29,4 @@ class Tool {
 CLI::Validator positive();
 CLI::Validator non_negative();  // a number of 0 or more
 
-
 }  // namespace rf

@@ -2,14 +2,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-
 #include <cstdlib>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
-#include "core/testing.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
+#include "core/testing.hpp"
 #include "core/threads.hpp"
 
 namespace rf {
@@ -21,10 +20,11 @@ using testing::tmpdir;
 TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
   const std::string dir = tmpdir(), p = dir + "/out.json";
   write_text(p, "old\n");
-  EXPECT_THROW(write_atomic(p, [](const std::string& tmp) {
-                 write_text(tmp, "half");
-                 throw Error(tmp, "", "killed mid-write");
-               }),
+  EXPECT_THROW(write_atomic(p,
+                            [](const std::string& tmp) {
+                              write_text(tmp, "half");
+                              throw Error(tmp, "", "killed mid-write");
+                            }),
                Error);
   EXPECT_EQ(read_text(p), "old\n");
   EXPECT_EQ(entries(dir), 1);  // the temporary is gone
@@ -44,8 +44,11 @@ TEST(AtomicWrite, MissingFolderIsAnErrorNamingTheTarget) {
 
 TEST(Manifest, ValidationNamesTheFieldPath) {
   setenv("RF_SCHEMA_DIR", RF_SOURCE_DIR "/schemas", 1);
-  json doc = {{"schema", "rf/set/1"}, {"convention", "rf-zup"}, {"iteration", 0},
-              {"directions", {{{"id", 0}, {"theta_rad", 0.1}, {"phi_rad", 0.2}}, {{"id", 1}, {"theta_rad", "x"}, {"phi_rad", 0}}}}};
+  json doc = {{"schema", "rf/set/1"},
+              {"convention", "rf-zup"},
+              {"iteration", 0},
+              {"directions",
+               {{{"id", 0}, {"theta_rad", 0.1}, {"phi_rad", 0.2}}, {{"id", 1}, {"theta_rad", "x"}, {"phi_rad", 0}}}}};
   try {
     validate(doc, "set");
     FAIL();
@@ -68,7 +71,7 @@ TEST(Manifest, ValidationNamesTheFieldPath) {
 }
 
 TEST(Progress, TimeLeftIsTheMeanTimePerItemTimesWhatRemains) {
-  EXPECT_EQ(Progress::time_left(10, 0, 100), "");                 // nothing done yet: no estimate
+  EXPECT_EQ(Progress::time_left(10, 0, 100), "");                  // nothing done yet: no estimate
   EXPECT_EQ(Progress::time_left(10, 25, 100), "about 30 s left");  // 0.4 s each, 75 to go
   EXPECT_EQ(Progress::time_left(100, 10, 100), "about 15 min 00 s left");
   EXPECT_EQ(Progress::time_left(3600, 1, 3), "about 2 h 00 min left");
@@ -78,10 +81,12 @@ TEST(Progress, TimeLeftIsTheMeanTimePerItemTimesWhatRemains) {
 TEST(Threads, InBatchesRunsEveryIndexOnceInOrderedBatches) {
   std::vector<int> seen(10, 0);
   std::vector<std::pair<size_t, size_t>> batches;
-  in_batches(10, 4, [&](size_t i) { ++seen[i]; }, [&](size_t b, size_t e) {
-    for (size_t i = b; i < e; ++i) EXPECT_EQ(seen[i], 1);
-    batches.push_back({b, e});
-  });
+  in_batches(
+      10, 4, [&](size_t i) { ++seen[i]; },
+      [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) EXPECT_EQ(seen[i], 1);
+        batches.push_back({b, e});
+      });
   EXPECT_EQ(seen, std::vector<int>(10, 1));
   EXPECT_EQ(batches, (std::vector<std::pair<size_t, size_t>>{{0, 4}, {4, 8}, {8, 10}}));
   std::vector<int> done(10, 0);

@@ -7,8 +7,8 @@
 #include <array>
 #include <atomic>
 #include <cerrno>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -194,7 +194,9 @@ void write_outputs(const std::vector<Output>& files) {
 
 void write_bytes(const std::string& path, const std::string& bytes) { write_outputs({{path, {bytes}}}); }
 
-void write_parts(const std::string& path, const std::vector<std::string_view>& parts) { write_outputs({{path, parts}}); }
+void write_parts(const std::string& path, const std::vector<std::string_view>& parts) {
+  write_outputs({{path, parts}});
+}
 
 void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
   std::vector<Output> outputs;

@@ -1,9 +1,8 @@
 #include "core/manifest.hpp"
 
-#include <cmath>
-
 #include <unistd.h>
 
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
@@ -54,8 +53,7 @@ const valijson::Schema& schema_for(const std::string& kind) {
   auto it = cache.find(kind);
   if (it != cache.end()) return *it->second;
   const std::string path = schema_dir() + "/" + kind + ".schema.json";
-  if (!file_exists(path))
-    throw Error(path, "", "schema not found (install schemas/ beside bin/ or set RF_SCHEMA_DIR)");
+  if (!file_exists(path)) throw Error(path, "", "schema not found (install schemas/ beside bin/ or set RF_SCHEMA_DIR)");
   json doc = with_file(path, [&] { return json::parse(read_text(path)); });
   auto schema = std::make_unique<valijson::Schema>();
   valijson::SchemaParser parser;
@@ -95,7 +93,8 @@ json read_manifest(const std::string& path, const std::vector<std::string>& kind
     doc = json::parse(text);
   } catch (const json::exception& e) {
     std::string what = e.what();  // drop nlohmann's "[json.exception.parse_error.101] " prefix
-    if (auto p = what.find("] "); what.rfind("[json.exception", 0) == 0 && p != std::string::npos) what = what.substr(p + 2);
+    if (auto p = what.find("] "); what.rfind("[json.exception", 0) == 0 && p != std::string::npos)
+      what = what.substr(p + 2);
     throw Error(path, "", "malformed JSON: " + what);
   }
   std::string accepted;

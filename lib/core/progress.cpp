@@ -10,16 +10,23 @@ namespace rf {
 namespace {
 std::string seconds(double s) {
   char b[32];
-  if (s < 60) std::snprintf(b, sizeof b, "%.0f s", s);
-  else if (s < 3600) std::snprintf(b, sizeof b, "%.0f min %02.0f s", std::floor(s / 60), std::fmod(s, 60));
-  else std::snprintf(b, sizeof b, "%.0f h %02.0f min", std::floor(s / 3600), std::fmod(s / 60, 60));
+  if (s < 60)
+    std::snprintf(b, sizeof b, "%.0f s", s);
+  else if (s < 3600)
+    std::snprintf(b, sizeof b, "%.0f min %02.0f s", std::floor(s / 60), std::fmod(s, 60));
+  else
+    std::snprintf(b, sizeof b, "%.0f h %02.0f min", std::floor(s / 3600), std::fmod(s / 60, 60));
   return b;
 }
 }  // namespace
 
 Progress::Progress(std::string tool, std::string unit, size_t total, bool quiet)
-    : tool_(std::move(tool)), unit_(std::move(unit)), total_(total), on_(!quiet && isatty(2)),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : tool_(std::move(tool)),
+      unit_(std::move(unit)),
+      total_(total),
+      on_(!quiet && isatty(2)),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 Progress::~Progress() {
   if (printed_) std::fprintf(stderr, "\n");

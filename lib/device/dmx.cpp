@@ -17,7 +17,9 @@
 namespace rf {
 
 namespace {
-void put16(std::vector<uint8_t>& p, size_t at, int v) { p[at] = static_cast<uint8_t>(v >> 8), p[at + 1] = static_cast<uint8_t>(v); }
+void put16(std::vector<uint8_t>& p, size_t at, int v) {
+  p[at] = static_cast<uint8_t>(v >> 8), p[at + 1] = static_cast<uint8_t>(v);
+}
 void put32(std::vector<uint8_t>& p, size_t at, uint32_t v) {
   for (int k = 0; k < 4; ++k) p[at + k] = static_cast<uint8_t>(v >> (24 - 8 * k));
 }
@@ -25,7 +27,8 @@ void put32(std::vector<uint8_t>& p, size_t at, uint32_t v) {
 
 std::vector<uint8_t> e131_packet(const Universe& u, int universe, uint8_t sequence, const std::array<uint8_t, 16>& cid,
                                  const std::string& source_name, uint8_t priority) {
-  if (universe < 1 || universe > 63999) throw Error("", "universe", "E1.31 universes are 1-63999, not " + std::to_string(universe));
+  if (universe < 1 || universe > 63999)
+    throw Error("", "universe", "E1.31 universes are 1-63999, not " + std::to_string(universe));
   std::vector<uint8_t> p(638, 0);
   // root layer
   put16(p, 0, 0x0010);  // preamble size
@@ -45,12 +48,12 @@ std::vector<uint8_t> e131_packet(const Universe& u, int universe, uint8_t sequen
   put16(p, 113, universe);
   // DMP layer
   put16(p, 115, 0x7000 | (638 - 115));
-  p[117] = 0x02;      // VECTOR_DMP_SET_PROPERTY
-  p[118] = 0xa1;      // address type and data type
-  put16(p, 119, 0);   // first property address
-  put16(p, 121, 1);   // address increment
-  put16(p, 123, 513); // property value count: start code + 512
-  p[125] = 0;         // start code
+  p[117] = 0x02;       // VECTOR_DMP_SET_PROPERTY
+  p[118] = 0xa1;       // address type and data type
+  put16(p, 119, 0);    // first property address
+  put16(p, 121, 1);    // address increment
+  put16(p, 123, 513);  // property value count: start code + 512
+  p[125] = 0;          // start code
   std::memcpy(&p[126], u.data(), 512);
   return p;
 }
@@ -59,10 +62,10 @@ std::vector<uint8_t> artdmx_packet(const Universe& u, int port_address, uint8_t 
   if (port_address < 0 || port_address > 32767) throw Error("", "universe", "Art-Net port-addresses are 0-32767");
   std::vector<uint8_t> p(18 + 512, 0);
   std::memcpy(&p[0], "Art-Net\0", 8);
-  p[8] = 0x00, p[9] = 0x50;   // OpCode ArtDmx 0x5000, little-endian
-  p[10] = 0, p[11] = 14;      // protocol version 14
+  p[8] = 0x00, p[9] = 0x50;  // OpCode ArtDmx 0x5000, little-endian
+  p[10] = 0, p[11] = 14;     // protocol version 14
   p[12] = sequence;
-  p[13] = 0;                  // physical
+  p[13] = 0;                                                 // physical
   p[14] = static_cast<uint8_t>(port_address & 0xff);         // SubUni
   p[15] = static_cast<uint8_t>((port_address >> 8) & 0x7f);  // Net
   p[16] = 512 >> 8, p[17] = 512 & 0xff;                      // length, big-endian
@@ -74,16 +77,22 @@ DmxTarget parse_dmx_target(const std::string& spec) {
   DmxTarget t;
   t.spec = spec;
   if (spec == "sim" || spec.rfind("sim:", 0) == 0) return t;
-  if (spec == "udmx") { t.kind = DmxTarget::udmx; return t; }
+  if (spec == "udmx") {
+    t.kind = DmxTarget::udmx;
+    return t;
+  }
   if (spec == "enttec" || spec.rfind("enttec:", 0) == 0) {
     t.kind = DmxTarget::enttec, t.host = spec.size() > 7 ? spec.substr(7) : "";
     return t;
   }
-  const std::string expected = "\"" + spec + "\" is not sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], ola[:UNIVERSE], udmx or enttec[:SERIAL]";
+  const std::string expected =
+      "\"" + spec +
+      "\" is not sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], ola[:UNIVERSE], udmx or enttec[:SERIAL]";
   auto number = [&](const std::string& text) {
     char* end = nullptr;
     const long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != 0 || v < 0 || v > 2147483647) throw Error("", "--dmx", expected + " (the universe is a number)");
+    if (text.empty() || *end != 0 || v < 0 || v > 2147483647)
+      throw Error("", "--dmx", expected + " (the universe is a number)");
     return static_cast<int>(v);
   };
   if (spec == "ola" || spec.rfind("ola:", 0) == 0) {
@@ -99,7 +108,7 @@ DmxTarget parse_dmx_target(const std::string& spec) {
   std::string rest = spec.substr(colon + 1);
   t.universe = t.kind == DmxTarget::sacn ? 1 : 0;
   const auto c2 = rest.rfind(':');
-  if (c2 != std::string::npos) t.universe = number(rest.substr(c2 + 1)), rest = rest.substr(0, c2);
+  if (c2 != std::string::npos) t.universe = number(rest.substr(c2 + 1)), rest.resize(c2);
   t.host = rest;
   return t;
 }
@@ -123,7 +132,8 @@ void send_udp(const DmxTarget& t, const Universe& u, uint8_t sequence) {
   const int err = errno;
   close(fd);
   freeaddrinfo(res);
-  if (n != static_cast<ssize_t>(p.size())) throw Error(t.host, "", std::string("cannot send the DMX frame: ") + std::strerror(err));
+  if (n != static_cast<ssize_t>(p.size()))
+    throw Error(t.host, "", std::string("cannot send the DMX frame: ") + std::strerror(err));
 }
 }  // namespace
 

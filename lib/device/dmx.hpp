@@ -79,5 +79,4 @@ class DmxLink {
   std::thread thread_;
 };
 
-
 }  // namespace rf

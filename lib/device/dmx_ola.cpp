@@ -35,8 +35,10 @@ struct Reply {
   std::string error;
   unsigned outputs = 0;
   void info(const ola::client::Result& r, const ola::client::OlaUniverse& u) {
-    if (!r.Success()) error = r.Error();
-    else outputs = u.OutputPortCount();
+    if (!r.Success())
+      error = r.Error();
+    else
+      outputs = u.OutputPortCount();
     done = true;
     ss->Terminate();
   }
@@ -46,7 +48,8 @@ struct Reply {
     ss->Terminate();
   }
 };
-constexpr const char* kStart = "start it (systemctl start olad, or olad -l 2 as a user), or choose another DMX back end";
+constexpr const char* kStart =
+    "start it (systemctl start olad, or olad -l 2 as a user), or choose another DMX back end";
 }  // namespace
 
 void OlaClose::operator()(OlaConnection* c) const { delete c; }
@@ -62,17 +65,19 @@ std::unique_ptr<OlaConnection, OlaClose> ola_connect(int universe) {
   c->wait();
   if (!reply.done) throw Error(c->spec(), "", "olad does not answer");
   if (!reply.error.empty() || reply.outputs == 0)
-    throw Error(c->spec(), "", "olad has no output port patched to universe " + std::to_string(universe) +
-                                   (reply.error.empty() ? "" : " (" + reply.error + ")") +
-                                   ": the heads would see no frame; patch an output to it (ola_patch -d DEVICE -p PORT -u " +
-                                   std::to_string(universe) + ", or olad's web page on port 9090)");
+    throw Error(c->spec(), "",
+                "olad has no output port patched to universe " + std::to_string(universe) +
+                    (reply.error.empty() ? "" : " (" + reply.error + ")") +
+                    ": the heads would see no frame; patch an output to it (ola_patch -d DEVICE -p PORT -u " +
+                    std::to_string(universe) + ", or olad's web page on port 9090)");
   return c;
 }
 
 void ola_send(OlaConnection& c, const Universe& u) {
   ola::DmxBuffer buf(u.data(), static_cast<unsigned>(u.size()));
   Reply reply{c.wrapper.GetSelectServer()};
-  c.wrapper.GetClient()->SendDMX(c.universe, buf, ola::client::SendDMXArgs(ola::NewSingleCallback(&reply, &Reply::sent)));
+  c.wrapper.GetClient()->SendDMX(c.universe, buf,
+                                 ola::client::SendDMXArgs(ola::NewSingleCallback(&reply, &Reply::sent)));
   c.wait();
   if (!reply.done) throw Error(c.spec(), "", std::string("olad did not take the frame (it stopped?): ") + kStart);
   if (!reply.error.empty()) throw Error(c.spec(), "", "olad refused the frame: " + reply.error);

@@ -1,9 +1,7 @@
 #include "device/dmx.hpp"
-#include "device/dmx_usb.hpp"
-
-#include <gtest/gtest.h>
 
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/time.h>
@@ -11,6 +9,8 @@
 
 #include <cstring>
 #include <vector>
+
+#include "device/dmx_usb.hpp"
 
 namespace rf {
 namespace {
@@ -24,20 +24,28 @@ TEST(Dmx, E131PacketLayout) {
   EXPECT_EQ(p[1], 0x10);
   EXPECT_EQ(std::memcmp(&p[4], "ASC-E1.17\0\0\0", 12), 0);
   // flags (0x7) and lengths of the three layers, as every E1.31 data packet of 512 slots has them
-  EXPECT_EQ(p[16], 0x72); EXPECT_EQ(p[17], 0x6e);
+  EXPECT_EQ(p[16], 0x72);
+  EXPECT_EQ(p[17], 0x6e);
   EXPECT_EQ(p[21], 0x04);
-  EXPECT_EQ(p[22], 1); EXPECT_EQ(p[37], 16);
-  EXPECT_EQ(p[38], 0x72); EXPECT_EQ(p[39], 0x58);
+  EXPECT_EQ(p[22], 1);
+  EXPECT_EQ(p[37], 16);
+  EXPECT_EQ(p[38], 0x72);
+  EXPECT_EQ(p[39], 0x58);
   EXPECT_EQ(p[43], 0x02);
   EXPECT_STREQ(reinterpret_cast<const char*>(&p[44]), "rf test");
   EXPECT_EQ(p[108], 100);  // priority
   EXPECT_EQ(p[111], 42);   // sequence
-  EXPECT_EQ(p[113], 0); EXPECT_EQ(p[114], 3);
-  EXPECT_EQ(p[115], 0x72); EXPECT_EQ(p[116], 0x0b);
-  EXPECT_EQ(p[117], 0x02); EXPECT_EQ(p[118], 0xa1);
-  EXPECT_EQ(p[123], 0x02); EXPECT_EQ(p[124], 0x01);  // 513 values
-  EXPECT_EQ(p[125], 0);                              // start code
-  EXPECT_EQ(p[126], 7); EXPECT_EQ(p[637], 9);
+  EXPECT_EQ(p[113], 0);
+  EXPECT_EQ(p[114], 3);
+  EXPECT_EQ(p[115], 0x72);
+  EXPECT_EQ(p[116], 0x0b);
+  EXPECT_EQ(p[117], 0x02);
+  EXPECT_EQ(p[118], 0xa1);
+  EXPECT_EQ(p[123], 0x02);
+  EXPECT_EQ(p[124], 0x01);  // 513 values
+  EXPECT_EQ(p[125], 0);     // start code
+  EXPECT_EQ(p[126], 7);
+  EXPECT_EQ(p[637], 9);
   EXPECT_THROW(e131_packet(u, 0, 0, cid, "x"), std::exception);
 }
 
@@ -47,11 +55,14 @@ TEST(Dmx, ArtDmxPacketLayout) {
   const std::vector<uint8_t> p = artdmx_packet(u, 0x0123, 9);
   ASSERT_EQ(p.size(), 530u);
   EXPECT_EQ(std::memcmp(&p[0], "Art-Net\0", 8), 0);
-  EXPECT_EQ(p[8], 0x00); EXPECT_EQ(p[9], 0x50);
+  EXPECT_EQ(p[8], 0x00);
+  EXPECT_EQ(p[9], 0x50);
   EXPECT_EQ(p[11], 14);
   EXPECT_EQ(p[12], 9);
-  EXPECT_EQ(p[14], 0x23); EXPECT_EQ(p[15], 0x01);
-  EXPECT_EQ(p[16], 0x02); EXPECT_EQ(p[17], 0x00);
+  EXPECT_EQ(p[14], 0x23);
+  EXPECT_EQ(p[15], 0x01);
+  EXPECT_EQ(p[16], 0x02);
+  EXPECT_EQ(p[17], 0x00);
   EXPECT_EQ(p[18], 5);
 }
 

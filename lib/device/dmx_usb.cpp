@@ -85,7 +85,8 @@ void open_first(Usb& usb, uint16_t vid, uint16_t pid, const std::function<bool(l
   int rc = LIBUSB_ERROR_NOT_FOUND;
   for (ssize_t i = 0; i < n && !usb.handle; ++i) {
     libusb_device_descriptor d;
-    if (libusb_get_device_descriptor(list[i], &d) != 0 || d.idVendor != vid || d.idProduct != pid || !accept(list[i])) continue;
+    if (libusb_get_device_descriptor(list[i], &d) != 0 || d.idVendor != vid || d.idProduct != pid || !accept(list[i]))
+      continue;
     rc = libusb_open(list[i], &usb.handle);
   }
   libusb_free_device_list(list, 1);
@@ -105,37 +106,44 @@ int retry(const std::function<int()>& fn) {
 
 void send_udmx(const Universe& u) {
   Usb usb("udmx");
-  open_first(usb, 0x16c0, 0x05dc, [](libusb_device*) { return true; },
-             "no uDMX (16c0:05dc) on the USB bus: is it plugged in?");
+  open_first(
+      usb, 0x16c0, 0x05dc, [](libusb_device*) { return true; },
+      "no uDMX (16c0:05dc) on the USB bus: is it plugged in?");
   std::vector<uint8_t> data(u.begin(), u.end());
   const int rc = retry([&] {
-    return libusb_control_transfer(usb.handle, LIBUSB_REQUEST_TYPE_VENDOR | LIBUSB_RECIPIENT_DEVICE | LIBUSB_ENDPOINT_OUT,
-                                   2, 512, 0, data.data(), 512, 1000);
+    return libusb_control_transfer(usb.handle,
+                                   LIBUSB_REQUEST_TYPE_VENDOR | LIBUSB_RECIPIENT_DEVICE | LIBUSB_ENDPOINT_OUT, 2, 512,
+                                   0, data.data(), 512, 1000);
   });
   if (rc != 512) usb.fail(rc < 0 ? rc : LIBUSB_ERROR_IO, "the frame did not go out");
 }
 
 void send_enttec(const Universe& u, const std::string& serial) {
   Usb usb("enttec" + (serial.empty() ? "" : ":" + serial));
-  open_first(usb, 0x0403, 0x6001, [&](libusb_device* d) {
-    const std::string m = sysfs_attr(d, "manufacturer"), p = sysfs_attr(d, "product"), s = sysfs_attr(d, "serial");
-    const bool enttec = m.find("ENTTEC") != std::string::npos || p.find("DMX USB PRO") != std::string::npos;
-    return enttec && (serial.empty() || s == serial);
-  }, "no Enttec DMX USB Pro (0403:6001, \"ENTTEC\" / \"DMX USB PRO\")" + std::string(serial.empty() ? "" : " with serial " + serial) +
-     " on the USB bus: is it plugged in?");
+  open_first(
+      usb, 0x0403, 0x6001,
+      [&](libusb_device* d) {
+        const std::string m = sysfs_attr(d, "manufacturer"), p = sysfs_attr(d, "product"), s = sysfs_attr(d, "serial");
+        const bool enttec = m.find("ENTTEC") != std::string::npos || p.find("DMX USB PRO") != std::string::npos;
+        return enttec && (serial.empty() || s == serial);
+      },
+      "no Enttec DMX USB Pro (0403:6001, \"ENTTEC\" / \"DMX USB PRO\")" +
+          std::string(serial.empty() ? "" : " with serial " + serial) + " on the USB bus: is it plugged in?");
   if (libusb_kernel_driver_active(usb.handle, 0) == 1) libusb_detach_kernel_driver(usb.handle, 0);
   int rc = libusb_claim_interface(usb.handle, 0);
   if (rc != 0) usb.fail(rc, "cannot claim the interface");
   // FTDI vendor requests: reset (0), purge RX and TX (reset 1 and 2), latency timer 2 ms (9)
   const uint8_t out = LIBUSB_REQUEST_TYPE_VENDOR | LIBUSB_RECIPIENT_DEVICE | LIBUSB_ENDPOINT_OUT;
   for (const auto& [req, val] : std::vector<std::pair<uint8_t, uint16_t>>{{0, 0}, {0, 1}, {0, 2}, {9, 2}}) {
-    rc = retry([&, req = req, val = val] { return libusb_control_transfer(usb.handle, out, req, val, 1, nullptr, 0, 1000); });
+    rc = retry(
+        [&, req = req, val = val] { return libusb_control_transfer(usb.handle, out, req, val, 1, nullptr, 0, 1000); });
     if (rc < 0) usb.fail(rc, "the FTDI set-up was refused");
   }
   // Get Widget Parameters (no user configuration bytes), and its reply within half a second
   std::vector<uint8_t> ask{0x7E, 3, 2, 0, 0, 0, 0xE7};
   int sent = 0;
-  rc = retry([&] { return libusb_bulk_transfer(usb.handle, 0x02, ask.data(), static_cast<int>(ask.size()), &sent, 1000); });
+  rc = retry(
+      [&] { return libusb_bulk_transfer(usb.handle, 0x02, ask.data(), static_cast<int>(ask.size()), &sent, 1000); });
   if (rc != 0) usb.fail(rc, "the widget query did not go out");
   std::vector<uint8_t> reply;
   EnttecParams params;
@@ -149,11 +157,13 @@ void send_enttec(const Universe& u, const std::string& serial) {
     params = enttec_params(reply);
   }
   if (!params.found)
-    throw Error(usb.what, "", "the device does not answer as a DMX USB Pro (no reply to Get Widget Parameters): an Open DMX "
-                              "USB or another FTDI cable is not supported");
+    throw Error(usb.what, "",
+                "the device does not answer as a DMX USB Pro (no reply to Get Widget Parameters): an Open DMX "
+                "USB or another FTDI cable is not supported");
   std::vector<uint8_t> p = enttec_packet(u);
   rc = retry([&] { return libusb_bulk_transfer(usb.handle, 0x02, p.data(), static_cast<int>(p.size()), &sent, 1000); });
-  if (rc != 0 || sent != static_cast<int>(p.size())) usb.fail(rc != 0 ? rc : LIBUSB_ERROR_IO, "the frame did not go out");
+  if (rc != 0 || sent != static_cast<int>(p.size()))
+    usb.fail(rc != 0 ? rc : LIBUSB_ERROR_IO, "the frame did not go out");
   libusb_release_interface(usb.handle, 0);
 }
 

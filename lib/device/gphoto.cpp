@@ -128,9 +128,11 @@ void download(Session& s, const std::string& folder, const std::string& name, co
   CameraFile* file = nullptr;
   gp_file_new(&file);
   std::unique_ptr<CameraFile, int (*)(CameraFile*)> guard(file, &gp_file_unref);
-  s.check(retry_busy([&] { return gp_camera_file_get(s.cam(), folder.c_str(), name.c_str(), GP_FILE_TYPE_NORMAL, file, s.ctx()); },
-                     5, 200),
-          "cannot download " + folder + "/" + name);
+  s.check(
+      retry_busy(
+          [&] { return gp_camera_file_get(s.cam(), folder.c_str(), name.c_str(), GP_FILE_TYPE_NORMAL, file, s.ctx()); },
+          5, 200),
+      "cannot download " + folder + "/" + name);
   const char* data = nullptr;
   unsigned long size = 0;
   s.check(gp_file_get_data_and_size(file, &data, &size), "cannot read the downloaded " + folder + "/" + name);
@@ -169,8 +171,10 @@ void gphoto_download(const std::string& camera, const std::string& camera_path, 
 std::string exposure_label(double t) {
   char b[32];
   const double inv = 1 / t;
-  if (t < 1 && std::abs(inv - std::round(inv)) < 1e-6 * inv) std::snprintf(b, sizeof b, "1/%.0f", std::round(inv));
-  else std::snprintf(b, sizeof b, "%g", t);
+  if (t < 1 && std::abs(inv - std::round(inv)) < 1e-6 * inv)
+    std::snprintf(b, sizeof b, "1/%.0f", std::round(inv));
+  else
+    std::snprintf(b, sizeof b, "%g", t);
   return b;
 }
 
@@ -205,14 +209,16 @@ std::vector<GphotoFrame> gphoto_bracket(const std::string& camera, const std::ve
               "cannot set the shutter speed " + label);
       gp_widget_free(w);
       if (std::abs(t / exposures_s[k] - 1) > 0.01)
-        std::fprintf(stderr, "hdr-shoot: %s: %g s is not offered; took %s\n", camera.c_str(), exposures_s[k], label.c_str());
+        std::fprintf(stderr, "hdr-shoot: %s: %g s is not offered; took %s\n", camera.c_str(), exposures_s[k],
+                     label.c_str());
     }
     CameraFilePath path;
     s.check(retry_busy([&] { return gp_camera_capture(s.cam(), GP_CAPTURE_IMAGE, &path, s.ctx()); }, 5, 200),
             "cannot capture");
     std::string name = path.name;
     const auto dot = name.find_last_of('.');
-    const std::string dest = out_dir + "/frame-" + std::to_string(first_frame + k) + (dot == std::string::npos ? "" : name.substr(dot));
+    const std::string dest =
+        out_dir + "/frame-" + std::to_string(first_frame + k) + (dot == std::string::npos ? "" : name.substr(dot));
     download(s, path.folder, path.name, dest);
     frames.push_back({dest, t, label});
   }

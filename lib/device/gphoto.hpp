@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-
 namespace rf {
 
 // "gphoto2" = the first camera found; "gphoto2:MODEL@PORT", e.g. "gphoto2:Directory Browse@disk:/tmp/card".

@@ -27,8 +27,9 @@ Rig read_rig(const std::string& path) {
     head.tilt_speed_deg_s = h.value("tilt_speed_deg_s", head.tilt_speed_deg_s);
     head.settle_s = h.value("settle_s", head.settle_s);
     if (head.address < 1 || head.address + head.fixture.channels - 1 > 512)
-      throw Error(path, "heads", head.name + ": address " + std::to_string(head.address) + " puts its " +
-                                     std::to_string(head.fixture.channels) + " channels outside 1-512");
+      throw Error(path, "heads",
+                  head.name + ": address " + std::to_string(head.address) + " puts its " +
+                      std::to_string(head.fixture.channels) + " channels outside 1-512");
     for (const auto& other : r.heads)
       if (head.address < other.address + other.fixture.channels && other.address < head.address + head.fixture.channels)
         throw Error(path, "heads", head.name + " and " + other.name + " share DMX channels");
@@ -44,23 +45,36 @@ RigState read_rig_state(const std::string& path, const Rig& rig) {
   const json doc = read_manifest(path, "rig-state");
   for (int i = 0; i < 512; ++i) s.universe[i] = doc["universe"][i];
   s.sequence = doc["sequence"];
-  for (size_t k = 0; k < rig.heads.size(); ++k) s.heads[k] = read_head(rig.heads[k].fixture, rig.heads[k].address, s.universe);
+  for (size_t k = 0; k < rig.heads.size(); ++k)
+    s.heads[k] = read_head(rig.heads[k].fixture, rig.heads[k].address, s.universe);
   return s;
 }
 
 void write_rig_state(const std::string& path, const Rig& rig, const RigState& s) {
   json heads = json::array();
   for (size_t k = 0; k < rig.heads.size(); ++k)
-    heads.push_back({{"name", rig.heads[k].name}, {"on", s.heads[k].on}, {"pan_deg", s.heads[k].pan_deg},
-                     {"tilt_deg", s.heads[k].tilt_deg}, {"iris_percent", s.heads[k].iris_percent}, {"frost", s.heads[k].frost}});
-  json doc{{"schema", "rf/rig-state/1"}, {"sequence", s.sequence},
-           {"universe", std::vector<int>(s.universe.begin(), s.universe.end())}, {"heads", heads}};
+    heads.push_back({{"name", rig.heads[k].name},
+                     {"on", s.heads[k].on},
+                     {"pan_deg", s.heads[k].pan_deg},
+                     {"tilt_deg", s.heads[k].tilt_deg},
+                     {"iris_percent", s.heads[k].iris_percent},
+                     {"frost", s.heads[k].frost}});
+  json doc{{"schema", "rf/rig-state/1"},
+           {"sequence", s.sequence},
+           {"universe", std::vector<int>(s.universe.begin(), s.universe.end())},
+           {"heads", heads}};
   write_manifest(path, doc, "rig-state");
 }
 
 void kernel_dmx(const std::string& kernel, double* iris, bool* frost) {
-  if (kernel == "narrow") { *iris = 30, *frost = false; return; }
-  if (kernel == "wide") { *iris = 100, *frost = true; return; }
+  if (kernel == "narrow") {
+    *iris = 30, *frost = false;
+    return;
+  }
+  if (kernel == "wide") {
+    *iris = 100, *frost = true;
+    return;
+  }
   if (kernel.size() > 5 && kernel.substr(kernel.size() - 5) == ".json") {
     const json doc = read_manifest(kernel, "kernel");
     if (doc.contains("iris_percent") && doc.contains("frost")) {
@@ -69,7 +83,8 @@ void kernel_dmx(const std::string& kernel, double* iris, bool* frost) {
     }
     throw Error(kernel, "", "gives no DMX setting: add \"iris_percent\" and \"frost\" to the kernel file");
   }
-  throw Error("", "--kernel", "\"" + kernel + "\" has no DMX setting (narrow, wide, or a kernel file with iris_percent and frost)");
+  throw Error("", "--kernel",
+              "\"" + kernel + "\" has no DMX setting (narrow, wide, or a kernel file with iris_percent and frost)");
 }
 
 double travel_s(const RigHead& h, const HeadState& from, const HeadState& to) {

@@ -81,7 +81,10 @@ bool map_entry(const std::string& entry, const Header& want, AnalysisImage* out,
   const char* bytes = static_cast<const char*>(base);
   out->width = g.width, out->height = g.height;
   out->kernel.assign(bytes + sizeof(Header), static_cast<size_t>(g.kernel_len));
-  out->pixels = std::shared_ptr<const float>(map, reinterpret_cast<const float*>(bytes + sizeof(Header) + padded(g.kernel_len)));
+  // the entry's floats, as write_parts wrote them, at an offset of a multiple of 4 in a page-aligned mapping
+  // cppcheck-suppress invalidPointerCast
+  const float* pixels = reinterpret_cast<const float*>(bytes + sizeof(Header) + padded(g.kernel_len));
+  out->pixels = std::shared_ptr<const float>(map, pixels);
   return true;
 }
 

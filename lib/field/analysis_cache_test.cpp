@@ -43,7 +43,10 @@ TEST(AnalysisCache, NeverDisagreesWithTheImages) {
   // a hit is the entry mapped: its floats aligned after the kernel's name ("narrow", 6 bytes, padded to 8)
   EXPECT_EQ(reinterpret_cast<uintptr_t>(b.pixels.get()) % alignof(float), 0u);
   // an entry with bytes after its floats is not one this code wrote: a miss, and written again
-  { std::ofstream more(cache + "/7.exr.f32", std::ios::binary | std::ios::app); more << "x"; }
+  {
+    std::ofstream more(cache + "/7.exr.f32", std::ios::binary | std::ios::app);
+    more << "x";
+  }
   AnalysisImage e = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
   EXPECT_FALSE(hit);
   EXPECT_EQ(px(e), want.rgb);
@@ -58,7 +61,10 @@ TEST(AnalysisCache, NeverDisagreesWithTheImages) {
   EXPECT_FALSE(hit);
   EXPECT_EQ(px(c), crop_and_box(read_field_image(p), roi, 2, p).rgb);
   // an entry cut short (a full disk, a kill between write and rename cannot leave one, but a user might)
-  { std::ofstream cut(cache + "/7.exr.f32", std::ios::binary | std::ios::trunc); cut << "rfcache2"; }
+  {
+    std::ofstream cut(cache + "/7.exr.f32", std::ios::binary | std::ios::trunc);
+    cut << "rfcache2";
+  }
   AnalysisImage d = read_analysis_image(p, nullptr, roi, 2, cache, &hit);
   EXPECT_FALSE(hit);
   EXPECT_EQ(px(d), px(c));

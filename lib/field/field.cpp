@@ -14,9 +14,10 @@ Image read_field_image(const std::string& path, const Image* like) {
   check_finite(img, path);
   if (like) {
     if (img.width != like->width || img.height != like->height)
-      throw Error(path, "", "is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                                 ", the other images of the field are " + std::to_string(like->width) + "x" +
-                                 std::to_string(like->height));
+      throw Error(path, "",
+                  "is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                      ", the other images of the field are " + std::to_string(like->width) + "x" +
+                      std::to_string(like->height));
     const auto a = img.attrs.find("kernel");
     const auto b = like->attrs.find("kernel");
     if (a != img.attrs.end() && b != like->attrs.end() && a->second != b->second)
@@ -38,19 +39,22 @@ Image weighted_sum(const std::vector<WeightedImage>& all_terms, int threads,
   out.width = first.width, out.height = first.height, out.attrs = first.attrs;
   out.attrs.erase("id"), out.attrs.erase("theta_rad"), out.attrs.erase("phi_rad");
   std::vector<Image> batch(threads);
-  in_batches(terms.size(), threads, [&](size_t i) {  // a reader's error is rethrown in list order
-    batch[i % threads] = i == 0 ? std::move(first) : read_field_image(terms[i].path, &out);
-  }, [&](size_t begin, size_t end) {
-    const size_t size = acc.size();
-    for (size_t t = begin; t < end; ++t) {
-      const auto& k = terms[t].k;
-      const float* px = batch[t - begin].rgb.data();
-      for (size_t i = 0; i < size; i += 3)
-        for (int c = 0; c < 3; ++c) acc[i + c] += k[c] * px[i + c];
-      batch[t - begin] = Image{};
-    }
-    if (progress) progress(end, terms.size());
-  });
+  in_batches(
+      terms.size(), threads,
+      [&](size_t i) {  // a reader's error is rethrown in list order
+        batch[i % threads] = i == 0 ? std::move(first) : read_field_image(terms[i].path, &out);
+      },
+      [&](size_t begin, size_t end) {
+        const size_t size = acc.size();
+        for (size_t t = begin; t < end; ++t) {
+          const auto& k = terms[t].k;
+          const float* px = batch[t - begin].rgb.data();
+          for (size_t i = 0; i < size; i += 3)
+            for (int c = 0; c < 3; ++c) acc[i + c] += k[c] * px[i + c];
+          batch[t - begin] = Image{};
+        }
+        if (progress) progress(end, terms.size());
+      });
   out.rgb.resize(acc.size());
   for (size_t i = 0; i < acc.size(); ++i) out.rgb[i] = static_cast<float>(acc[i]);
   return out;
@@ -60,7 +64,8 @@ Image crop_and_box(const Image& img, const Roi& roi_in, int box, const std::stri
   Roi roi = roi_in;
   if (roi.w == 0) roi = {0, 0, img.width, img.height};
   if (roi.x < 0 || roi.y < 0 || roi.w <= 0 || roi.h <= 0 || roi.x + roi.w > img.width || roi.y + roi.h > img.height)
-    throw Error(path, "roi", "does not fit in the " + std::to_string(img.width) + "x" + std::to_string(img.height) + " image");
+    throw Error(path, "roi",
+                "does not fit in the " + std::to_string(img.width) + "x" + std::to_string(img.height) + " image");
   if (box < 1 || box > std::min(roi.w, roi.h)) throw Error(path, "box", "must be between 1 and the region's side");
   Image out;
   out.width = roi.w / box, out.height = roi.h / box, out.attrs = img.attrs;

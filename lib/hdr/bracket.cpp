@@ -73,7 +73,8 @@ Image merge_bracket(const std::string& path, const Bracket& b, const Response& r
     std::vector<Image> values;
     std::vector<double> sat;
     for (const auto& f : b.frames) {
-      if (!is_linear_frame(f.file)) throw Error(f.file, "", "is 8-bit, the bracket's first frame linear: do not mix them");
+      if (!is_linear_frame(f.file))
+        throw Error(f.file, "", "is 8-bit, the bracket's first frame linear: do not mix them");
       double s = 0;
       values.push_back(read_linear_frame(f.file, &s));
       sat.push_back(s);
@@ -110,8 +111,11 @@ Image merge_bracket(const std::string& path, const Bracket& b, const Response& r
 json response_to_json(const Calibration& cal, int brackets) {
   json inv = json::array();
   for (const auto& ch : cal.response.inv) inv.push_back(std::vector<double>(ch.begin(), ch.end()));
-  return {{"schema", "rf/response/1"}, {"inverse", inv}, {"normalised_at", 128}, {"iterations", cal.iterations},
-          {"converged", cal.converged}, {"change", cal.change}, {"smoothness", cal.smoothness}, {"codes_seen", cal.codes_seen}, {"brackets", brackets}};
+  return {{"schema", "rf/response/1"},    {"inverse", inv},
+          {"normalised_at", 128},         {"iterations", cal.iterations},
+          {"converged", cal.converged},   {"change", cal.change},
+          {"smoothness", cal.smoothness}, {"codes_seen", cal.codes_seen},
+          {"brackets", brackets}};
 }
 
 Response read_response(const std::string& path) {
@@ -124,9 +128,11 @@ Response read_response(const std::string& path) {
     for (int z = 1; z < kCodes; ++z)
       if (!(r.inv[c][z] >= r.inv[c][z - 1]))
         throw Error(path, "inverse[" + std::to_string(c) + "][" + std::to_string(z) + "]",
-                    "is below code " + std::to_string(z - 1) + "'s: a camera response never decreases (run hdr-merge --calibrate again)");
+                    "is below code " + std::to_string(z - 1) +
+                        "'s: a camera response never decreases (run hdr-merge --calibrate again)");
     if (!(r.inv[c][kCodes - 1] > r.inv[c][0]))
-      throw Error(path, "inverse[" + std::to_string(c) + "]", "is flat: every code gives the same light (run hdr-merge --calibrate again)");
+      throw Error(path, "inverse[" + std::to_string(c) + "]",
+                  "is flat: every code gives the same light (run hdr-merge --calibrate again)");
   }
   return r;
 }

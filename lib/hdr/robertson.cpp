@@ -1,10 +1,9 @@
 #include "hdr/robertson.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 
@@ -99,21 +98,25 @@ std::vector<double> exposures_of(const std::vector<F>& frames, const GetImage& i
 
 Image merge_robertson(const std::vector<Frame>& frames, const Response& r, MergeStats* stats) {
   const std::vector<double> t = exposures_of(frames, [](const Frame& f) { return f.codes; });
-  return robertson_estimate(t, frames[0].codes->width, frames[0].codes->height,
-                            [&](size_t i, size_t k, double* v, double* w, bool* clipped) {
-                              const int z = frames[i].codes->rgb[k];
-                              *v = r.inv[k % 3][z], *w = robertson_weight(z), *clipped = z == kCodes - 1;
-                            }, stats);
+  return robertson_estimate(
+      t, frames[0].codes->width, frames[0].codes->height,
+      [&](size_t i, size_t k, double* v, double* w, bool* clipped) {
+        const int z = frames[i].codes->rgb[k];
+        *v = r.inv[k % 3][z], *w = robertson_weight(z), *clipped = z == kCodes - 1;
+      },
+      stats);
 }
 
 Image merge_linear(const std::vector<LinearFrame>& frames, MergeStats* stats) {
   const std::vector<double> t = exposures_of(frames, [](const LinearFrame& f) { return f.values; });
-  return robertson_estimate(t, frames[0].values->width, frames[0].values->height,
-                            [&](size_t i, size_t k, double* v, double* w, bool* clipped) {
-                              *v = frames[i].values->rgb[k];
-                              *clipped = *v >= 0.995 * frames[i].saturation;
-                              *w = *clipped || !(*v > 0) ? 0 : 1;
-                            }, stats);
+  return robertson_estimate(
+      t, frames[0].values->width, frames[0].values->height,
+      [&](size_t i, size_t k, double* v, double* w, bool* clipped) {
+        *v = frames[i].values->rgb[k];
+        *clipped = *v >= 0.995 * frames[i].saturation;
+        *w = *clipped || !(*v > 0) ? 0 : 1;
+      },
+      stats);
 }
 
 namespace {
@@ -259,7 +262,8 @@ Calibration calibrate_robertson(const std::vector<std::vector<Frame>>& brackets,
       lambda = g.dot(mg) / g.dot(g);
       g = mg / mg.norm();
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(C - (lambda * (1 + 1e-9) + 1e-12) * Eigen::MatrixXd::Identity(kCodes, kCodes));
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(C - (lambda * (1 + 1e-9) + 1e-12) *
+                                                          Eigen::MatrixXd::Identity(kCodes, kCodes));
     Eigen::VectorXd e = g;
     for (int it = 0; it < 6; ++it) {
       e = lu.solve(e);

@@ -49,9 +49,9 @@ Image merge_linear(const std::vector<LinearFrame>& frames, MergeStats* stats);
 struct Calibration {
   Response response;
   int iterations = 0;
-  double change = 0;        // largest change of f^-1 over the codes that occur, in the last iteration
+  double change = 0;  // largest change of f^-1 over the codes that occur, in the last iteration
   bool converged = false;
-  double smoothness = 0;    // the prior's weight it was recovered with
+  double smoothness = 0;                     // the prior's weight it was recovered with
   std::array<int, 3> codes_seen{{0, 0, 0}};  // per channel, codes that occur in the frames
 };
 

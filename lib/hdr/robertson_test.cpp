@@ -12,18 +12,20 @@ namespace {
 // A camera with a gamma-2.2 response saturating at exposure 1, and a scene of known radiance spanning 4.5 decades.
 struct Synthetic {
   int w = 128, h = 96;
-  std::vector<double> radiance;  // w*h*3
+  std::vector<double> radiance;                     // w*h*3
   std::vector<double> times{1.0, 0.2, 0.06, 0.02};  // multiples of 20 ms, unequal ratios 5, 3.3, 3
   std::vector<Image8> frames;
   // noise: the virtual rig camera's photon noise (full well 20000 e- at exposure 1) and 4 e- read noise
-  explicit Synthetic(bool even_codes_only = false, bool noise = false, int width = 128, int height = 96) : w(width), h(height) {
+  explicit Synthetic(bool even_codes_only = false, bool noise = false, int width = 128, int height = 96)
+      : w(width), h(height) {
     std::mt19937_64 rng(7);
     std::normal_distribution<double> gauss;
     radiance.resize(static_cast<size_t>(w) * h * 3);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
         for (int c = 0; c < 3; ++c)
-          radiance[(static_cast<size_t>(y) * w + x) * 3 + c] = std::pow(10.0, -3.0 + 4.5 * (x + w * y) / (w * h)) * (1 + 0.2 * c);
+          radiance[(static_cast<size_t>(y) * w + x) * 3 + c] =
+              std::pow(10.0, -3.0 + 4.5 * (x + w * y) / (w * h)) * (1 + 0.2 * c);
     for (double t : times) {
       Image8 f;
       f.width = w, f.height = h;
@@ -93,8 +95,10 @@ TEST(Robertson, RecoversKnownRadianceWithinOnePercent) {
   // same merge with the true response is off by 0.72% on average and 5.5% at worst. So: the mean error is held
   // to 1%, and what the recovered response adds (its merge against the true response's, pixel by pixel) to 1%.
   const MergeError e = merge_error(s, cal.response);
-  std::printf("      Robertson on a known scene: mean relative error %.2e; against the true response's merge %.2e at "
-              "worst; %d iterations\n", e.mean, e.worst_vs_truth, cal.iterations);
+  std::printf(
+      "      Robertson on a known scene: mean relative error %.2e; against the true response's merge %.2e at "
+      "worst; %d iterations\n",
+      e.mean, e.worst_vs_truth, cal.iterations);
   EXPECT_LT(e.mean, 0.01);
   EXPECT_LT(e.worst_vs_truth, 0.01);  // measured: 0.03% (0.54% without the smoothness prior)
   // the recovered response follows the true one, z -> (z / 255)^2.2, normalised at 128
@@ -116,9 +120,11 @@ TEST(Robertson, TheSmoothnessPriorTamesOneSmallNoisyBracket) {
     dev_s = std::max(dev_s, std::abs(smooth.response.inv[1][z] / t - 1));
   }
   const double floor = merge_error(s, true_response()).mean;  // the noise's own share: the merge with the true response
-  std::printf("      one noisy 64x48 bracket: merged radiance %.2e (update alone %.2e, true response %.2e); response off "
-              "by %.2e at worst over codes 32-240 (update alone %.2e)\n", es.mean, ep.mean, floor, dev_s, dev_p);
-  EXPECT_LT(dev_s, 0.01);      // measured 0.26%
+  std::printf(
+      "      one noisy 64x48 bracket: merged radiance %.2e (update alone %.2e, true response %.2e); response off "
+      "by %.2e at worst over codes 32-240 (update alone %.2e)\n",
+      es.mean, ep.mean, floor, dev_s, dev_p);
+  EXPECT_LT(dev_s, 0.01);       // measured 0.26%
   EXPECT_LT(dev_s, dev_p / 3);  // measured 1.9% without the prior
   EXPECT_LT(es.mean, 1.02 * floor);
   EXPECT_LT(es.mean, ep.mean);

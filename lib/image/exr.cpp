@@ -6,14 +6,14 @@
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfStdIO.h>
+#include <ImfStringAttribute.h>
 #include <ImfTestFile.h>
 #include <ImfThreading.h>
-#include <ImfStringAttribute.h>
 #include <half.h>
 
 #include <cmath>
-#include <map>
 #include <cstdio>
+#include <map>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -130,7 +130,9 @@ bool exr_complete(const std::string& path, int width, int height, std::string* w
     const Imath::Box2i dw = f.header().dataWindow();
     const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
     if (width > 0 && (w != width || h != height)) {
-      if (why) *why = "is " + std::to_string(w) + "x" + std::to_string(h) + ", not " + std::to_string(width) + "x" + std::to_string(height);
+      if (why)
+        *why = "is " + std::to_string(w) + "x" + std::to_string(h) + ", not " + std::to_string(width) + "x" +
+               std::to_string(height);
       return false;
     }
     // A file cut short lacks its last block of pixels (they are written in order): decode the last row only.

@@ -24,7 +24,8 @@ Image ramp(int w, int h) {
   Image img;
   img.width = w, img.height = h;
   img.rgb.resize(static_cast<size_t>(w) * h * 3);
-  for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<float>(std::pow(1.37, static_cast<double>(i % 97) - 40));
+  for (size_t i = 0; i < img.rgb.size(); ++i)
+    img.rgb[i] = static_cast<float>(std::pow(1.37, static_cast<double>(i % 97) - 40));
   return img;
 }
 
@@ -44,7 +45,7 @@ TEST(Exr, HalfRoundTripWithinHalfPrecision) {
   write_exr(p, a, PixelFormat::half);
   const Image b = read_exr(p);
   for (size_t i = 0; i < a.rgb.size(); ++i) {
-    if (a.rgb[i] < 6.1e-5f || a.rgb[i] > 65504.f) continue;  // outside half's normal range
+    if (a.rgb[i] < 6.1e-5f || a.rgb[i] > 65504.f) continue;    // outside half's normal range
     EXPECT_NEAR(b.rgb[i], a.rgb[i], a.rgb[i] * (1.0 / 2048));  // 11-bit significand: half an ulp
   }
 }

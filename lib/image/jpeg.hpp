@@ -7,8 +7,8 @@
 
 namespace rf {
 
-Image8 read_jpeg8(const std::string& path);         // the raw 8-bit codes (HDR frames)
+Image8 read_jpeg8(const std::string& path);       // the raw 8-bit codes (HDR frames)
 Image read_jpeg_linear(const std::string& path);  // through the sRGB curve (RTI captures)
-float srgb_to_linear(float v);  // v in [0, 1]
+float srgb_to_linear(float v);                    // v in [0, 1]
 
 }  // namespace rf

@@ -115,7 +115,8 @@ void write_png16_linear(const std::string& path, const Image& img) {
     throw Error(path, "", "image has no pixels or a wrong buffer size");
   std::vector<uint16_t> buf(img.rgb.size());
   for (size_t i = 0; i < buf.size(); ++i)
-    buf[i] = static_cast<uint16_t>(std::lround(65535 * std::clamp(std::isnan(img.rgb[i]) ? 0.f : img.rgb[i], 0.f, 1.f)));
+    buf[i] =
+        static_cast<uint16_t>(std::lround(65535 * std::clamp(std::isnan(img.rgb[i]) ? 0.f : img.rgb[i], 0.f, 1.f)));
   write_bytes(path, png_bytes(path, img.width, img.height, PNG_FORMAT_LINEAR_RGB, buf.data()));
 }
 

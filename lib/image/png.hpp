@@ -20,7 +20,7 @@ Image8 read_png(const std::string& path);                    // any PNG, as 8-bi
 
 // 16-bit PNGs hold linear values (a camera's raw-derived frames): 0-65535 for 0-1, no curve.
 bool png_is_16bit(const std::string& path);
-Image read_png16_linear(const std::string& path);           // values in [0, 1]
+Image read_png16_linear(const std::string& path);                    // values in [0, 1]
 void write_png16_linear(const std::string& path, const Image& img);  // clamped to [0, 1]
 
 }  // namespace rf

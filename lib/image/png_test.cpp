@@ -29,15 +29,15 @@ TEST(Png, SrgbCurveMatchesTheStandardAtKnownPoints) {
 TEST(Png, TonemapClampsExposesAndRoundTripsThroughAFile) {
   Image img;
   img.width = 4, img.height = 2;
-  img.rgb = {0, 0.09f, 0.5f, 2, -1, NAN, 0.18f, 0.18f, 0.18f, 1, 1, 1,
-             0.25f, 0.25f, 0.25f, 4, 4, 4, 1e-4f, 1e-4f, 1e-4f, 0.5f, 0.5f, 0.5f};
+  img.rgb = {0,     0.09f, 0.5f,  2, -1, NAN, 0.18f, 0.18f, 0.18f, 1,    1,    1,
+             0.25f, 0.25f, 0.25f, 4, 4,  4,   1e-4f, 1e-4f, 1e-4f, 0.5f, 0.5f, 0.5f};
   const Image8 p = tonemap_srgb8(img, 1.0);  // x2
   EXPECT_EQ(p.rgb[0], 0);
   EXPECT_EQ(p.rgb[1], std::lround(255 * linear_to_srgb(0.18f)));  // 0.09 x 2
-  EXPECT_EQ(p.rgb[2], 255);                                      // 1.0
-  EXPECT_EQ(p.rgb[3], 255);                                      // clamped
-  EXPECT_EQ(p.rgb[4], 0);                                        // negative
-  EXPECT_EQ(p.rgb[5], 0);                                        // NaN is black, not undefined
+  EXPECT_EQ(p.rgb[2], 255);                                       // 1.0
+  EXPECT_EQ(p.rgb[3], 255);                                       // clamped
+  EXPECT_EQ(p.rgb[4], 0);                                         // negative
+  EXPECT_EQ(p.rgb[5], 0);                                         // NaN is black, not undefined
   write_png(tmp_png("a.png"), p);
   const Image8 q = read_png(tmp_png("a.png"));
   EXPECT_EQ(q.width, 4);

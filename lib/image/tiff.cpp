@@ -52,7 +52,8 @@ void write_tiff16_linear(const std::string& path, const Image& img) {
     std::vector<uint16_t> row(static_cast<size_t>(img.width) * 3);
     for (int y = 0; y < img.height; ++y) {
       for (int x = 0; x < img.width * 3; ++x)
-        row[x] = static_cast<uint16_t>(std::lround(65535 * std::clamp(img.rgb[static_cast<size_t>(y) * img.width * 3 + x], 0.f, 1.f)));
+        row[x] = static_cast<uint16_t>(
+            std::lround(65535 * std::clamp(img.rgb[static_cast<size_t>(y) * img.width * 3 + x], 0.f, 1.f)));
       if (TIFFWriteScanline(t.get(), row.data(), y) < 0) throw Error(path, "", "cannot write TIFF");
     }
     if (TIFFFlush(t.get()) != 1) throw Error(path, "", "cannot write TIFF (is the disk full?)");

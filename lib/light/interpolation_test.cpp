@@ -1,10 +1,10 @@
 #include "light/interpolation.hpp"
-#include "mesh/mesh_checks.hpp"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
+#include "mesh/mesh_checks.hpp"
 #include "sphere/fixed_pattern.hpp"
 
 namespace rf {
@@ -56,7 +56,8 @@ TEST(Lambda, PartitionOfUnityNonNegativeAndBruteForceAgreement) {
         const double S = solid_angle(a, b, c);
         std::map<int, double> ref;
         if (s == Scheme::solid_angle) {
-          ref[v[0]] = solid_angle(d, b, c) / S, ref[v[1]] = solid_angle(a, d, c) / S, ref[v[2]] = solid_angle(a, b, d) / S;
+          ref[v[0]] = solid_angle(d, b, c) / S, ref[v[1]] = solid_angle(a, d, c) / S,
+          ref[v[2]] = solid_angle(a, b, d) / S;
         } else {
           const double D = a.dot(b.cross(c));
           ref[v[0]] = d.dot(b.cross(c)) / D, ref[v[1]] = a.dot(d.cross(c)) / D, ref[v[2]] = a.dot(b.cross(d)) / D;

@@ -27,8 +27,9 @@ RbfModel::RbfModel(const std::vector<Vec3>& dirs, RbfParams p, const Eigen::Matr
   }
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
   if (!(lu.rcond() > 1e-13))
-    throw Error("", "rbf", "the system is singular for width " + std::to_string(p.width_rad * 180 / M_PI) +
-                               " degrees and ridge " + std::to_string(p.ridge));
+    throw Error("", "rbf",
+                "the system is singular for width " + std::to_string(p.width_rad * 180 / M_PI) + " degrees and ridge " +
+                    std::to_string(p.ridge));
   inverse_ = lu.inverse();
 }
 
@@ -82,18 +83,18 @@ RbfFit fit_with(const std::vector<Vec3>& dirs, const Eigen::MatrixXd& angles, co
   RbfFit fit;
   double best = INFINITY;
   for (int degree : {0, 1})
-  for (double wf : {0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0})
-    for (double ridge : {1e-6, 1e-4, 1e-3, 1e-2, 1e-1, 0.3, 1.0}) {
-      const RbfParams p{wf * s, ridge, degree};
-      double e;
-      try {
-        e = RbfModel(dirs, p, &angles).loo_errors(gram).sum();
-      } catch (const Error&) {
-        continue;  // singular for these parameters
+    for (double wf : {0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0})
+      for (double ridge : {1e-6, 1e-4, 1e-3, 1e-2, 1e-1, 0.3, 1.0}) {
+        const RbfParams p{wf * s, ridge, degree};
+        double e;
+        try {
+          e = RbfModel(dirs, p, &angles).loo_errors(gram).sum();
+        } catch (const Error&) {
+          continue;  // singular for these parameters
+        }
+        ++fit.tried;
+        if (e < best) best = e, fit.best = p;
       }
-      ++fit.tried;
-      if (e < best) best = e, fit.best = p;
-    }
   if (fit.tried == 0) throw Error("", "rbf", "every width and ridge gives a singular system (directions repeated?)");
   fit.loo_relative = gram.trace() > 0 ? best / gram.trace() : 0;
   return fit;
@@ -101,7 +102,9 @@ RbfFit fit_with(const std::vector<Vec3>& dirs, const Eigen::MatrixXd& angles, co
 
 }  // namespace
 
-RbfFit fit_rbf(const std::vector<Vec3>& dirs, const Eigen::MatrixXd& gram) { return fit_with(dirs, angle_matrix(dirs), gram); }
+RbfFit fit_rbf(const std::vector<Vec3>& dirs, const Eigen::MatrixXd& gram) {
+  return fit_with(dirs, angle_matrix(dirs), gram);
+}
 
 Eigen::VectorXd nested_loo_errors(const std::vector<Vec3>& dirs, const Eigen::MatrixXd& gram) {
   const int n = static_cast<int>(dirs.size());
@@ -131,15 +134,17 @@ RbfModel read_rbf(const std::string& path, const Triangulation& t) {
   const json doc = read_manifest(path, "scheme");
   std::vector<int> ids = doc["ids"].get<std::vector<int>>();
   if (ids != t.ids)
-    throw Error(path, "ids", "is the fit of another field (" + std::to_string(ids.size()) + " directions; this one has " +
-                                 std::to_string(t.ids.size()) + " or other ids): run scheme-fit on this field");
+    throw Error(path, "ids",
+                "is the fit of another field (" + std::to_string(ids.size()) + " directions; this one has " +
+                    std::to_string(t.ids.size()) + " or other ids): run scheme-fit on this field");
   return with_file(path, [&] {
     return RbfModel(t.dirs, {doc["width_rad"].get<double>(), doc["ridge"].get<double>(), doc["degree"].get<int>()});
   });
 }
 
 json rbf_record(const std::string& path, const RbfModel& m) {
-  return {{"file", path}, {"width_rad", m.params().width_rad}, {"ridge", m.params().ridge}, {"degree", m.params().degree}};
+  return {
+      {"file", path}, {"width_rad", m.params().width_rad}, {"ridge", m.params().ridge}, {"degree", m.params().degree}};
 }
 
 LightWeights rbf_weights_for_map(const RbfModel& m, const Image& map, const MapLight& how) {
@@ -213,15 +218,18 @@ json lambda_document(const Locator& loc, Scheme scheme, const RbfModel* rbf, con
   for (size_t i = 0; i < dirs.size(); ++i) {
     if (rbf) {  // every direction of the field weighs in
       const Eigen::VectorXd w = rbf->weights_at(dirs[i]);
-      json q{{"theta_rad", theta_of(dirs[i])}, {"phi_rad", phi_of(dirs[i])}, {"in", "rbf"},
-                 {"ids", t.ids}, {"lambda", std::vector<double>(w.data(), w.data() + w.size())}};
+      json q{{"theta_rad", theta_of(dirs[i])},
+             {"phi_rad", phi_of(dirs[i])},
+             {"in", "rbf"},
+             {"ids", t.ids},
+             {"lambda", std::vector<double>(w.data(), w.data() + w.size())}};
       if (!ids.empty()) q["id"] = ids[i];
       qs.push_back(q);
       continue;
     }
     const Lambda l = lambda_at(loc, dirs[i], scheme);
-    json q{{"theta_rad", theta_of(dirs[i])}, {"phi_rad", phi_of(dirs[i])},
-               {"in", l.triangle >= 0 ? "triangle" : "arc"}};
+    json q{
+        {"theta_rad", theta_of(dirs[i])}, {"phi_rad", phi_of(dirs[i])}, {"in", l.triangle >= 0 ? "triangle" : "arc"}};
     if (!ids.empty()) q["id"] = ids[i];
     json vid = json::array(), w = json::array();
     for (int c = 0; c < 3; ++c)
@@ -231,6 +239,5 @@ json lambda_document(const Locator& loc, Scheme scheme, const RbfModel* rbf, con
   }
   return {{"schema", schema_id("lambda")}, {"queries", qs}};
 }
-
 
 }  // namespace rf

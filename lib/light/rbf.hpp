@@ -1,7 +1,8 @@
 // Beyond the paper: an interpolating Gaussian radial basis function over the light directions, for sparse real
 // captures (RTI domes of 40-80 lights) where barycentric interpolation over a coarse triangulation is beaten. The
 // field at d is sum_i w_i(d) I_i with
-//   [K P; P^T 0] [w; mu] = [phi(d); p(d)],   K = Phi + ridge I,   Phi_ij = phi_i(d_j),   phi_i(d) = exp(-(angle(d, d_i) / width)^2),
+//   [K P; P^T 0] [w; mu] = [phi(d); p(d)],   K = Phi + ridge I,   Phi_ij = phi_i(d_j),   phi_i(d) = exp(-(angle(d, d_i)
+//   / width)^2),
 // P's rows p(d_i) = (1) or (1, x, y, z): the weights sum to one (a constant field is reproduced; with degree 1, a
 // linear one too) and, with no ridge, the images are interpolated. Width
 // and ridge are chosen on the capture itself by leave-one-out (Rippa's closed form, from the images' inner products
@@ -58,8 +59,8 @@ struct RbfFit {
   int tried = 0;            // parameter pairs tried (those with a singular system are skipped)
 };
 // The parameters with the least total leave-one-out error over a grid: widths of 0.5 to 4 times the median
-// nearest-neighbour angle, ridges 1e-6 to 1, degree 0 and 1 (the images' energy is about 1 per unit of the kernel's peak: a ridge
-// of 1 smooths strongly). `gram`: n x n inner products of the images.
+// nearest-neighbour angle, ridges 1e-6 to 1, degree 0 and 1 (the images' energy is about 1 per unit of the kernel's
+// peak: a ridge of 1 smooths strongly). `gram`: n x n inner products of the images.
 RbfFit fit_rbf(const std::vector<Vec3>& dirs, const Eigen::MatrixXd& gram);
 // Nested leave-one-out: each image predicted by the model fitted (fit_rbf) on the others alone; per image.
 Eigen::VectorXd nested_loo_errors(const std::vector<Vec3>& dirs, const Eigen::MatrixXd& gram);

@@ -54,7 +54,8 @@ TEST(Rbf, RippasLeaveOneOutEqualsLeavingItOut) {
   const auto d = random_dirs(30, 3);
   const Eigen::MatrixXd f = images(d, 6, 0.1, 4);
   const Eigen::MatrixXd gram = f * f.transpose();
-  for (const RbfParams p : {RbfParams{0.4, 1e-3, 0}, RbfParams{0.8, 1e-1, 0}, RbfParams{0.2, 0, 0}, RbfParams{0.5, 1e-2, 1}}) {
+  for (const RbfParams p :
+       {RbfParams{0.4, 1e-3, 0}, RbfParams{0.8, 1e-1, 0}, RbfParams{0.2, 0, 0}, RbfParams{0.5, 1e-2, 1}}) {
     const Eigen::VectorXd e = RbfModel(d, p).loo_errors(gram);
     for (int i : {0, 11, 29}) {
       std::vector<Vec3> others;
@@ -63,7 +64,8 @@ TEST(Rbf, RippasLeaveOneOutEqualsLeavingItOut) {
         if (j != i) others.push_back(d[j]), fo.row(r++) = f.row(j);
       const Eigen::VectorXd w = RbfModel(others, p).weights_at(d[i]);
       const double direct = (f.row(i) - w.transpose() * fo).squaredNorm();
-      EXPECT_NEAR(e(i), direct, 1e-8 * std::max(1.0, direct)) << "width " << p.width_rad << " ridge " << p.ridge << " i " << i;
+      EXPECT_NEAR(e(i), direct, 1e-8 * std::max(1.0, direct))
+          << "width " << p.width_rad << " ridge " << p.ridge << " i " << i;
     }
   }
 }

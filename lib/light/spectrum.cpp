@@ -1,10 +1,9 @@
 #include "light/spectrum.hpp"
 
-#include <unsupported/Eigen/FFT>
-
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <unsupported/Eigen/FFT>
 
 #include "core/error.hpp"
 
@@ -73,8 +72,8 @@ MapProfile map_profile(const Image& map, const MapLight& how, int samples, doubl
       for (int k = 0; k < n; ++k) {
         // on the circle: within half a bin, or half a texel where texels are larger than bins
         // (a texel's extent in theta: about sqrt(solid angle / sin theta))
-        const double band = std::max(bin / 2, 0.5 * std::sqrt(parts[k].solid_angle /
-                                                             std::max(1e-3, std::sin(theta_of(parts[k].dir)))));
+        const double band =
+            std::max(bin / 2, 0.5 * std::sqrt(parts[k].solid_angle / std::max(1e-3, std::sin(theta_of(parts[k].dir)))));
         if (std::abs(theta_of(parts[k].dir) - out.theta_rad) > band) continue;
         double dphi = std::remainder(phi_of(parts[k].dir) - out.phi_rad, 2 * M_PI);
         if (dphi < 0) dphi += 2 * M_PI;
@@ -86,8 +85,10 @@ MapProfile map_profile(const Image& map, const MapLight& how, int samples, doubl
   std::vector<int> filled;
   for (int b = 0; b < samples; ++b)
     if (count[b]) out.profile[b] = acc[b] / count[b], filled.push_back(b);
-  if (filled.empty()) throw Error("", "", "no texel lies on the circle of constant theta through the light's centre (theta " +
-                                       std::to_string(out.theta_rad * 180 / M_PI) + " degrees)");
+  if (filled.empty())
+    throw Error("", "",
+                "no texel lies on the circle of constant theta through the light's centre (theta " +
+                    std::to_string(out.theta_rad * 180 / M_PI) + " degrees)");
   out.empty_bins = samples - static_cast<int>(filled.size());
   for (size_t i = 0; i < filled.size(); ++i) {  // linear between consecutive filled bins, around the circle
     const int a = filled[i], b = filled[(i + 1) % filled.size()];

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "image/exr.hpp"
-#include "light/target.hpp"
 #include "light/kernel.hpp"
+#include "light/target.hpp"
 
 namespace rf {
 
@@ -25,8 +25,8 @@ std::vector<double> kernel_profile(const Kernel& k, double theta_rad, int sample
 
 // A photographed light (an environment map or a calibration fish-eye image): its centre is the intensity-weighted
 // mean direction of the texels above `threshold` x the brightest; the profile is the mean of the texels in each
-// phi bin within half a bin (or half a texel) of the centre's theta, measured from the centre's phi. Empty bins are filled
-// linearly from their neighbours.
+// phi bin within half a bin (or half a texel) of the centre's theta, measured from the centre's phi. Empty bins are
+// filled linearly from their neighbours.
 struct MapProfile {
   std::vector<double> profile;
   double theta_rad = 0, phi_rad = 0;  // the light's centre

@@ -1,8 +1,8 @@
 #include "light/target.hpp"
 
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <map>
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
@@ -81,8 +81,9 @@ void add_lambda(const Lambda& l, const Rgb& rad_times_omega, std::vector<Rgb>& d
 
 void check_map_shape(const Image& map, const MapLight& how) {
   if (how.projection == Projection::angular && map.width != map.height)
-    throw Error("", "map", "an angular map must be square, this one is " + std::to_string(map.width) + "x" +
-                               std::to_string(map.height));
+    throw Error(
+        "", "map",
+        "an angular map must be square, this one is " + std::to_string(map.width) + "x" + std::to_string(map.height));
 }
 
 void texel_lights_in_row(const Image& map, const MapLight& how, int y, std::vector<TexelLight>& out) {
@@ -91,7 +92,8 @@ void texel_lights_in_row(const Image& map, const MapLight& how, int y, std::vect
   for (int x = 0; x < map.width; ++x) {
     TexelPart parts[2];
     const int np = texel_parts(map, how, x, y, parts);
-    for (int p = 0; p < np; ++p) out.push_back({rotate_about_z(parts[p].dir, cr, sr), parts[p].solid_angle, map.at(x, y)});
+    for (int p = 0; p < np; ++p)
+      out.push_back({rotate_about_z(parts[p].dir, cr, sr), parts[p].solid_angle, map.at(x, y)});
   }
 }
 

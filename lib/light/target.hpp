@@ -48,11 +48,11 @@ struct DirectionalLight {
 std::vector<DirectionalLight> read_lights(const std::string& path, double rotate_rad, double scale);
 
 struct LightWeights {
-  std::vector<Rgb> k;        // per vertex of the triangulation
-  Rgb upper{{0, 0, 0}};      // integral of L over the upper hemisphere (= sum of k, up to rounding)
-  Rgb dropped{{0, 0, 0}};    // light from below the horizon, which the reflectance field cannot reproduce
+  std::vector<Rgb> k;            // per vertex of the triangulation
+  Rgb upper{{0, 0, 0}};          // integral of L over the upper hemisphere (= sum of k, up to rounding)
+  Rgb dropped{{0, 0, 0}};        // light from below the horizon, which the reflectance field cannot reproduce
   double solid_angle_upper = 0;  // steradians of map texels above the horizon (2 pi for a whole map)
-  long texels = 0;           // texels (or lights) that carried light from the upper hemisphere
+  long texels = 0;               // texels (or lights) that carried light from the upper hemisphere
 };
 
 LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map, const MapLight& how);

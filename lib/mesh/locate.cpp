@@ -68,7 +68,8 @@ Locator::Locator(const Triangulation& t) : t_(t) {
       ncols = std::min(cols_, c1 - c0 + 1);
     }
     for (int r = r0; r <= r1; ++r)
-      for (int k = 0; k < ncols; ++k) cells[static_cast<size_t>(r) * cols_ + (((c0 + k) % cols_) + cols_) % cols_].push_back(i);
+      for (int k = 0; k < ncols; ++k)
+        cells[static_cast<size_t>(r) * cols_ + (((c0 + k) % cols_) + cols_) % cols_].push_back(i);
   }
   cell_start_.assign(cells.size() + 1, 0);
   for (size_t c = 0; c < cells.size(); ++c) cell_start_[c + 1] = cell_start_[c] + static_cast<int>(cells[c].size());

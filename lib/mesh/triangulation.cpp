@@ -1,7 +1,5 @@
 #include "mesh/triangulation.hpp"
 
-#include <unordered_map>
-
 #include <libqhullcpp/Qhull.h>
 #include <libqhullcpp/QhullError.h>
 #include <libqhullcpp/QhullFacetList.h>
@@ -12,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "core/error.hpp"
 
@@ -25,9 +24,7 @@ std::string deg(double rad) {
   return s.str();
 }
 
-std::string dir_field(const std::vector<int>& ids, int v) {
-  return "direction id " + std::to_string(ids[v]);
-}
+std::string dir_field(const std::vector<int>& ids, int v) { return "direction id " + std::to_string(ids[v]); }
 
 // The closest other direction to v (brute force: used only to explain an error).
 int closest_to(const std::vector<Vec3>& dirs, int v) {
@@ -45,13 +42,14 @@ int closest_to(const std::vector<Vec3>& dirs, int v) {
                                  double min_sep) {
   throw Error("", "directions",
               "ids " + std::to_string(ids[a]) + " and " + std::to_string(ids[b]) + " are " +
-                  deg(angle_between(dirs[a], dirs[b])) + " apart, closer than the minimum separation " +
-                  deg(min_sep) + "; remove one of them");
+                  deg(angle_between(dirs[a], dirs[b])) + " apart, closer than the minimum separation " + deg(min_sep) +
+                  "; remove one of them");
 }
 
 }  // namespace
 
-Triangulation triangulate(const std::vector<int>& ids, const std::vector<Vec3>& in_dirs, const TriangulateOptions& opt) {
+Triangulation triangulate(const std::vector<int>& ids, const std::vector<Vec3>& in_dirs,
+                          const TriangulateOptions& opt) {
   const int n = static_cast<int>(in_dirs.size());
   if (n < 3) throw Error("", "directions", "needs at least 3 directions, got " + std::to_string(n));
   Triangulation t;
@@ -109,7 +107,8 @@ Triangulation triangulate(const std::vector<int>& ids, const std::vector<Vec3>& 
     }
     if (k != 3) throw Error("", "directions", "Qhull returned a degenerate facet");
     // Orient counter-clockwise seen from outside the hull: the facet's outward normal (Qhull's hyperplane).
-    const Vec3 normal(f.hyperplane().coordinates()[0], f.hyperplane().coordinates()[1], f.hyperplane().coordinates()[2]);
+    const Vec3 normal(f.hyperplane().coordinates()[0], f.hyperplane().coordinates()[1],
+                      f.hyperplane().coordinates()[2]);
     const Vec3 p0(coords.data() + 3 * v[0]), p1(coords.data() + 3 * v[1]), p2(coords.data() + 3 * v[2]);
     if ((p1 - p0).cross(p2 - p0).dot(normal) < 0) std::swap(v[1], v[2]);
     if (v[0] == guardian || v[1] == guardian || v[2] == guardian) {
@@ -147,7 +146,8 @@ Triangulation triangulate(const std::vector<int>& ids, const std::vector<Vec3>& 
     std::vector<std::array<int, 3>> tris;
     std::vector<Vec3> cc;
     std::vector<double> cr;
-    for (size_t i : order) tris.push_back(t.tris[i]), cc.push_back(t.circumcentre[i]), cr.push_back(t.circumradius_rad[i]);
+    for (size_t i : order)
+      tris.push_back(t.tris[i]), cc.push_back(t.circumcentre[i]), cr.push_back(t.circumradius_rad[i]);
     t.tris.swap(tris), t.circumcentre.swap(cc), t.circumradius_rad.swap(cr);
   }
 
@@ -160,7 +160,8 @@ Triangulation triangulate(const std::vector<int>& ids, const std::vector<Vec3>& 
       rings[a].insert(b), rings[b].insert(a);
     }
   auto check_edge = [&](int a, int b) {
-    if (angle_between(t.dirs[a], t.dirs[b]) < opt.min_separation_rad) near_duplicate(ids, t.dirs, a, b, opt.min_separation_rad);
+    if (angle_between(t.dirs[a], t.dirs[b]) < opt.min_separation_rad)
+      near_duplicate(ids, t.dirs, a, b, opt.min_separation_rad);
   };
   for (int a = 0; a < n; ++a)
     for (int b : rings[a])
@@ -219,9 +220,11 @@ std::string triangulation_problem(const Triangulation& t) {
   }
   for (long v = 0; v < V; ++v)
     if (!used[v]) return "direction " + std::to_string(t.ids[v]) + " is in no triangle";
-  if (V - edges + static_cast<long>(t.tris.size()) != 1) return "its triangles do not form one disc (V - E + F is not 1)";
+  if (V - edges + static_cast<long>(t.tris.size()) != 1)
+    return "its triangles do not form one disc (V - E + F is not 1)";
   if (boundary_edges != static_cast<long>(t.boundary.size()))
-    return "its boundary edges do not form one loop through the " + std::to_string(t.boundary.size()) + " boundary directions";
+    return "its boundary edges do not form one loop through the " + std::to_string(t.boundary.size()) +
+           " boundary directions";
   return "";
 }
 

@@ -12,12 +12,12 @@
 namespace rf {
 
 struct Triangulation {
-  std::vector<int> ids;                  // set id of each vertex (vertex index = position in the set)
-  std::vector<Vec3> dirs;                // unit directions, z >= 0
-  std::vector<std::array<int, 3>> tris;  // vertex indices, counter-clockwise seen from outside the sphere
-  std::vector<Vec3> circumcentre;        // per triangle: the spherical circumcentre (unit, on the triangle's side)
-  std::vector<double> circumradius_rad;  // per triangle: angle from the circumcentre to each corner
-  std::vector<int> boundary;             // vertices joined to the guardian, by ascending phi (ties by id)
+  std::vector<int> ids;                     // set id of each vertex (vertex index = position in the set)
+  std::vector<Vec3> dirs;                   // unit directions, z >= 0
+  std::vector<std::array<int, 3>> tris;     // vertex indices, counter-clockwise seen from outside the sphere
+  std::vector<Vec3> circumcentre;           // per triangle: the spherical circumcentre (unit, on the triangle's side)
+  std::vector<double> circumradius_rad;     // per triangle: angle from the circumcentre to each corner
+  std::vector<int> boundary;                // vertices joined to the guardian, by ascending phi (ties by id)
   std::vector<std::vector<int>> one_rings;  // per vertex: neighbours sharing an edge of T (Eq. 6), ascending
 };
 

@@ -172,7 +172,10 @@ TEST(Locator, AgreesWithBruteForce) {
     const Triangulation t = tri(d);
     const Locator loc(t);
     uint64_t s = 12345;
-    auto u = [&] { s = s * 6364136223846793005ull + 1442695040888963407ull; return (s >> 11) * 0x1p-53; };
+    auto u = [&] {
+      s = s * 6364136223846793005ull + 1442695040888963407ull;
+      return (s >> 11) * 0x1p-53;
+    };
     for (int q = 0; q < 20000; ++q) {
       const Vec3 v = dir_from_theta_phi(std::acos(u()), 2 * M_PI * u());
       const int a = loc.find(v), b = loc.find_brute_force(v);

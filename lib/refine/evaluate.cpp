@@ -31,18 +31,21 @@ FieldErrors field_errors(const Triangulation& t, const DirectionSet& refs, const
   if (opt.any_kernel) like.attrs.erase("kernel");
   const size_t n = refs.ids.size();
   FieldErrors e{std::vector<double>(n), std::vector<double>(n), field[0].width, field[0].height};
-  in_batches(n, thread_count(), [&](size_t r) {
-    const Image ref = prepared(image_path(ref_images, refs.ids[r]), &like, opt);
-    if (opt.rbf) {
-      const Eigen::VectorXd w = opt.rbf->weights_at(refs.dirs[r]);
-      e.sse[r] = sse(predict(std::vector<double>(w.data(), w.data() + w.size()), field), ref);
-    } else {
-      e.sse[r] = sse(predict(lambda_at(loc, refs.dirs[r], opt.scheme), field), ref);
-    }
-    e.ref_ss[r] = sum_squares(ref);
-  }, [&](size_t, size_t end) {
-    if (opt.progress) opt.progress(end);
-  });
+  in_batches(
+      n, thread_count(),
+      [&](size_t r) {
+        const Image ref = prepared(image_path(ref_images, refs.ids[r]), &like, opt);
+        if (opt.rbf) {
+          const Eigen::VectorXd w = opt.rbf->weights_at(refs.dirs[r]);
+          e.sse[r] = sse(predict(std::vector<double>(w.data(), w.data() + w.size()), field), ref);
+        } else {
+          e.sse[r] = sse(predict(lambda_at(loc, refs.dirs[r], opt.scheme), field), ref);
+        }
+        e.ref_ss[r] = sum_squares(ref);
+      },
+      [&](size_t, size_t end) {
+        if (opt.progress) opt.progress(end);
+      });
   return e;
 }
 

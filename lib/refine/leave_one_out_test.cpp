@@ -116,9 +116,9 @@ TEST(LeaveOneOut, ErrorFromInnerProductsEqualsPixels) {
   for (auto& im : img)
     for (float& x : im) x = u(g);
   const Lambda l0 = leave_one_out_lambda(t, 5, Scheme::solid_angle);
-  img[7].assign(P, 0.0f);                       // black
-  img[8] = img[l0.v[0]];                        // one that duplicates a corner of 5's prediction
-  for (float& x : img[9]) x *= 1e6f;            // a million times brighter
+  img[7].assign(P, 0.0f);             // black
+  img[8] = img[l0.v[0]];              // one that duplicates a corner of 5's prediction
+  for (float& x : img[9]) x *= 1e6f;  // a million times brighter
   auto dot = [&](int a, int b) {
     double s = 0;
     for (int p = 0; p < P; ++p) s += static_cast<double>(img[a][p]) * img[b][p];

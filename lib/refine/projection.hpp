@@ -6,8 +6,8 @@
 namespace rf {
 
 struct ProjectionResult {
-  double error = 0;   // ||I_i - sum_k mu_k I_k||^2 (>= 0)
-  int rank = 0;       // dimension of the neighbours' span that was used
+  double error = 0;  // ||I_i - sum_k mu_k I_k||^2 (>= 0)
+  int rank = 0;      // dimension of the neighbours' span that was used
 };
 
 // G: k x k Gram matrix of the neighbour images, <I_a, I_b>; b: k inner products <I_k, I_i>; ii = <I_i, I_i>.
@@ -19,6 +19,7 @@ struct ProjectionResult {
 // P * 2^-53 for P pixel values (summed in double from exact float products); the kept eigenvalues are at least
 // rel_tol, so the result is within about (k + 1) * P * 2^-53 / rel_tol * ii of the exact projection error of the
 // given images, and 0 when I_i lies in the span to that accuracy.
-ProjectionResult projection_error(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, double ii, double rel_tol = 1e-10);
+ProjectionResult projection_error(const Eigen::MatrixXd& G, const Eigen::VectorXd& b, double ii,
+                                  double rel_tol = 1e-10);
 
 }  // namespace rf

@@ -40,7 +40,7 @@ TEST(Projection, ImageInTheSpanHasNoError) {
 
 TEST(Projection, RepeatedAndDependentNeighbours) {
   Eigen::MatrixXd A = random(2000, 5, 4);
-  A.col(4) = A.col(1);                        // a neighbour repeated twice
+  A.col(4) = A.col(1);                          // a neighbour repeated twice
   A.col(3) = 0.5 * A.col(0) + 0.25 * A.col(2);  // linearly dependent
   const Eigen::VectorXd x = random(2000, 1, 5).col(0);
   const ProjectionResult p = from_pixels(A, x);

@@ -62,8 +62,9 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   if (tri.ids != set.ids) throw Error("", "triangulation", "is not the triangulation of this set (its ids differ)");
   for (int i = 0; i < n; ++i)
     if (!((tri.dirs[i] - set.dirs[i]).norm() < 1e-9))
-      throw Error("", "triangulation", "is not the triangulation of this set (direction " + std::to_string(set.ids[i]) +
-                                           " differs; run triangulate again)");
+      throw Error("", "triangulation",
+                  "is not the triangulation of this set (direction " + std::to_string(set.ids[i]) +
+                      " differs; run triangulate again)");
   if (!opt.light.empty() && (opt.measure != ErrorMeasure::loo_area2 || opt.light.size() != tri.tris.size()))
     throw Error("", "light", "a target light needs --error loo-area2 and one energy per triangle");
   RefineResult r;
@@ -124,11 +125,14 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     std::vector<double> values(missing.size());
     const size_t threads = static_cast<size_t>(thread_count());
     in_batches(threads, static_cast<int>(threads), [&](size_t t) {  // one stripe of the pairs per thread
-      for (size_t k = t; k < missing.size(); k += threads) values[k] = dot(imgs.at(missing[k].first), imgs.at(missing[k].second));
+      for (size_t k = t; k < missing.size(); k += threads)
+        values[k] = dot(imgs.at(missing[k].first), imgs.at(missing[k].second));
     });
     for (size_t k = 0; k < missing.size(); ++k) inner[missing[k]] = values[k];
   }
-  auto ip = [&](int a, int b) { return inner.at({std::min(tri.ids[a], tri.ids[b]), std::max(tri.ids[a], tri.ids[b])}); };
+  auto ip = [&](int a, int b) {
+    return inner.at({std::min(tri.ids[a], tri.ids[b]), std::max(tri.ids[a], tri.ids[b])});
+  };
 
   // 3. The error of every direction: leave-one-out, or the projection onto its one-ring (Eq. 7).
   auto projection = [&](int i) {
@@ -162,9 +166,9 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
     if (loo) s = 3 * mean_norm2;
     r.tri_relative[t] = s > 0 ? e / s : 0;
-    const double omega = !opt.light.empty()
-                             ? opt.light[t]
-                             : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
+    const double omega =
+        !opt.light.empty() ? opt.light[t]
+                           : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
     r.tri_error[t] = e * std::pow(omega, area_power);
   }
 
@@ -202,7 +206,8 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     for (size_t i = 0; i < set.ids.size(); ++i)
       if (set.source_id(i) >= 0) used.insert(set.source_id(i));
     for (size_t k = 0; k < opt.pool.ids.size(); ++k)
-      pool_open.push_back(opt.pool.source_id(k) >= 0 && !used.count(opt.pool.source_id(k)) && opt.pool.dirs[k].z() >= 0);
+      pool_open.push_back(opt.pool.source_id(k) >= 0 && !used.count(opt.pool.source_id(k)) &&
+                          opt.pool.dirs[k].z() >= 0);
   }
   for (int rank = 0; rank < nt && static_cast<int>(r.inserted.size()) < room; ++rank) {
     const int t = order[rank];
@@ -223,7 +228,8 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
         if (angle_between(e, d) < 0.5 * opt.min_radius_rad) return false;
       return true;
     };
-    if (opt.from_pool) {  // the unused source direction nearest the circumcentre (on the horizon if below it), inside the circumcircle
+    if (opt.from_pool) {  // the unused source direction nearest the circumcentre (on the horizon if below it), inside
+                          // the circumcircle
       Vec3 asked = c;
       if (asked.z() < 0) asked.z() = 0, asked.normalize();
       int best = -1;
@@ -243,7 +249,8 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
       ++refinable;
       pool_open[best] = 0;
       r.inserted.push_back({next_id++, opt.pool.dirs[best], ids_of(t), r.tri_error[t], radius, rank + 1,
-                            "source direction " + std::to_string(opt.pool.source_ids[best]), opt.pool.source_ids[best], asked});
+                            "source direction " + std::to_string(opt.pool.source_ids[best]), opt.pool.source_ids[best],
+                            asked});
       continue;
     }
     ++refinable;
@@ -288,10 +295,12 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   // The paper stopped the bottle once fewer than m directions could be inserted; here the last few are inserted
   // too, and the session stops when none can be (the next iteration may find new work around them).
   if (r.inserted.empty())
-    r.stop = refinable == 0 ? opt.from_pool ? "no triangle left to refine from this source (below the minimum circumradius, "
-                                              "the error tolerance, or no unused source direction inside its circumcircle)"
-                                            : "no triangle left to refine (all below the minimum circumradius or the error tolerance)"
-                            : "no circumcentre far enough from the directions there are";
+    r.stop = refinable == 0
+                 ? opt.from_pool
+                       ? "no triangle left to refine from this source (below the minimum circumradius, "
+                         "the error tolerance, or no unused source direction inside its circumcircle)"
+                       : "no triangle left to refine (all below the minimum circumradius or the error tolerance)"
+                 : "no circumcentre far enough from the directions there are";
   else if (opt.budget > 0 && static_cast<int>(r.next.ids.size()) >= opt.budget)
     r.stop = "budget of " + std::to_string(opt.budget) + " images reached";
   return r;
@@ -307,8 +316,13 @@ DirectionSet read_pool(const std::string& path) {
 }
 
 json stopped_errors_to_json(const json& stopped) {
-  return json{{"schema", schema_id("errors")}, {"directions", json::array()}, {"triangles", json::array()},
-              {"inserted", json::array()}, {"skipped", json::array()}, {"total_error", 0}, {"total_norm2", 0},
+  return json{{"schema", schema_id("errors")},
+              {"directions", json::array()},
+              {"triangles", json::array()},
+              {"inserted", json::array()},
+              {"skipped", json::array()},
+              {"total_error", 0},
+              {"total_norm2", 0},
               {"stop", stopped}};
 }
 
@@ -319,26 +333,40 @@ json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasur
     if (!r.predicted_by.empty()) {  // leave-one-out: the directions and weights that predicted this one
       json from = json::array(), lambda = json::array();
       for (int c = 0; c < 3; ++c)
-        if (r.predicted_by[i].v[c] >= 0) from.push_back(tri.ids[r.predicted_by[i].v[c]]), lambda.push_back(r.predicted_by[i].w[c]);
+        if (r.predicted_by[i].v[c] >= 0)
+          from.push_back(tri.ids[r.predicted_by[i].v[c]]), lambda.push_back(r.predicted_by[i].w[c]);
       d["predicted_from"] = from, d["lambda"] = lambda;
     }
     dirs.push_back(d);
   }
   for (size_t t = 0; t < tri.tris.size(); ++t)
     tris.push_back({{"ids", {tri.ids[tri.tris[t][0]], tri.ids[tri.tris[t][1]], tri.ids[tri.tris[t][2]]}},
-                    {"error", r.tri_error[t]}, {"relative", r.tri_relative[t]},
+                    {"error", r.tri_error[t]},
+                    {"relative", r.tri_relative[t]},
                     {"circumradius_rad", tri.circumradius_rad[t]}});
   for (const auto& x : r.inserted) {
-    json e{{"id", x.id}, {"theta_rad", theta_of(x.dir)}, {"phi_rad", phi_of(x.dir)}, {"triangle", x.triangle_ids},
-           {"triangle_error", x.triangle_error}, {"circumradius_rad", x.circumradius_rad}, {"rank", x.rank}, {"note", x.note}};
+    json e{{"id", x.id},
+           {"theta_rad", theta_of(x.dir)},
+           {"phi_rad", phi_of(x.dir)},
+           {"triangle", x.triangle_ids},
+           {"triangle_error", x.triangle_error},
+           {"circumradius_rad", x.circumradius_rad},
+           {"rank", x.rank},
+           {"note", x.note}};
     if (x.source_id >= 0)  // from a pool: the source direction, and how far the circumcentre is
       e["source_id"] = x.source_id, e["circumcentre_angle_rad"] = angle_between(x.requested, x.dir);
     ins.push_back(e);
   }
   for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});
-  return json{{"schema", schema_id("errors")}, {"error", error_measure_name(measure)}, {"directions", dirs},
-              {"triangles", tris}, {"inserted", ins}, {"skipped", skip}, {"total_error", r.total_error},
-              {"total_norm2", r.total_norm2}, {"plateau_count", r.plateau_count},
+  return json{{"schema", schema_id("errors")},
+              {"error", error_measure_name(measure)},
+              {"directions", dirs},
+              {"triangles", tris},
+              {"inserted", ins},
+              {"skipped", skip},
+              {"total_error", r.total_error},
+              {"total_norm2", r.total_norm2},
+              {"plateau_count", r.plateau_count},
               {"stop", r.stop.empty() ? json(nullptr) : json(r.stop)}};
 }
 

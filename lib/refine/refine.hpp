@@ -31,24 +31,24 @@ std::string error_measure_name(ErrorMeasure m);
 
 struct RefineOptions {
   ErrorMeasure measure = ErrorMeasure::loo_area2;
-  Scheme scheme = Scheme::solid_angle;       // the interpolation whose prediction leave-one-out measures
+  Scheme scheme = Scheme::solid_angle;  // the interpolation whose prediction leave-one-out measures
   // The target light's energy over each triangle (light_per_triangle), when the user knows it: with loo-area2, the
   // light's energy replaces the solid angle (a constant light of 1 gives loo-area2 itself). Empty: none.
   std::vector<double> light;
-  int m = 16;                                // directions added per iteration
-  double min_radius_rad = 2 * M_PI / 180;    // triangles with a smaller circumradius are not refined
-  double tolerance = 0;                      // triangles whose error relative to their images' energy is below
-                                             // this are modelled well enough (0: refine while anything is left)
-  int budget = 0;                            // images at most (0: no limit)
-  double plateau = 0;                        // stop when the total error fell by less than this fraction ...
-  int patience = 3;                          // ... in each of this many iterations in a row
+  int m = 16;                              // directions added per iteration
+  double min_radius_rad = 2 * M_PI / 180;  // triangles with a smaller circumradius are not refined
+  double tolerance = 0;                    // triangles whose error relative to their images' energy is below
+                                           // this are modelled well enough (0: refine while anything is left)
+  int budget = 0;                          // images at most (0: no limit)
+  double plateau = 0;                      // stop when the total error fell by less than this fraction ...
+  int patience = 3;                        // ... in each of this many iterations in a row
   // A replay source (refine-next --pool): each new direction is the source direction nearest the circumcentre among
   // those no direction of the set uses, inside the triangle's circumcircle; a triangle with none is not refinable
   // from this source. The pool's directions name their source_id (replay split).
   bool from_pool = false;
   DirectionSet pool;
   std::string images = "images";
-  std::string analysis_cache;                // folder of the analysis cache (field/analysis_cache.hpp); "": none
+  std::string analysis_cache;  // folder of the analysis cache (field/analysis_cache.hpp); "": none
   Roi roi;
   int box = 1;
 };
@@ -60,26 +60,27 @@ struct Insertion {
   double triangle_error, circumradius_rad;
   int rank;  // 1 = the worst triangle
   std::string note;
-  int source_id = -1;                         // from a pool: the source direction taken ...
-  Vec3 requested = Vec3::Constant(NAN);       // ... in place of this circumcentre
+  int source_id = -1;                    // from a pool: the source direction taken ...
+  Vec3 requested = Vec3::Constant(NAN);  // ... in place of this circumcentre
 };
 
 struct RefineResult {
   DirectionSet next;
-  std::vector<double> error, norm2;            // per direction of the set (its error, <I_i, I_i>)
+  std::vector<double> error, norm2;             // per direction of the set (its error, <I_i, I_i>)
   std::vector<Lambda> predicted_by;             // leave-one-out: the weights that predicted each direction
   std::vector<double> tri_error, tri_relative;  // per triangle: the ranking error; corners' error / corners' norm2
   std::vector<Insertion> inserted;
   std::vector<std::pair<std::array<int, 3>, std::string>> skipped;
   double total_error = 0, total_norm2 = 0;
-  std::string stop;                            // empty: go on
+  std::string stop;  // empty: go on
   int plateau_count = 0;
   long pairs_computed = 0, pairs_reused = 0;
   int images_read = 0, images_from_cache = 0;
 };
 
 // `previous_total` and `previous_plateau_count`: from the previous iteration's errors (negative: none). Images are
-// read in parallel, one per thread: the caller sets OpenEXR's own pool (set_exr_threads(0) keeps each read on its thread).
+// read in parallel, one per thread: the caller sets OpenEXR's own pool (set_exr_threads(0) keeps each read on its
+// thread).
 RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
                     const InnerProducts& cache, InnerProducts& inner_out, double previous_total,
                     int previous_plateau_count);

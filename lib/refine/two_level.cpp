@@ -44,9 +44,11 @@ std::vector<KernelStep> parse_kernel_ladder(const std::string& text) {
       char* end = nullptr;
       const std::string num = item.substr(colon + 1);
       const double deg = std::strtod(num.c_str(), &end);
-      if (num.empty() || *end != '\0' || !(deg > 0)) throw Error("", "kernels", "\"" + item + "\" needs a positive limit in degrees");
+      if (num.empty() || *end != '\0' || !(deg > 0))
+        throw Error("", "kernels", "\"" + item + "\" needs a positive limit in degrees");
       k.limit_rad = deg * M_PI / 180;
-      if (!out.empty() && !(k.limit_rad > out.back().limit_rad)) throw Error("", "kernels", "limits must grow from narrow to wide");
+      if (!out.empty() && !(k.limit_rad > out.back().limit_rad))
+        throw Error("", "kernels", "limits must grow from narrow to wide");
     } else if (comma != std::string::npos) {
       throw Error("", "kernels", "\"" + item + "\" needs a limit (only the widest kernel has none)");
     }

@@ -118,7 +118,9 @@ Vec3 brdf_cos(const Material& m, const Vec3& n, const Vec3& v, const Vec3& l) {
 }
 
 Primitive sphere(Vec3 c, double r, int mat) { return {Primitive::sphere, c, r, 0, Vec3(0, 0, 0), mat}; }
-Primitive cylinder(Vec3 base, double r, double h, int mat) { return {Primitive::cylinder, base, r, h, Vec3(0, 0, 0), mat}; }
+Primitive cylinder(Vec3 base, double r, double h, int mat) {
+  return {Primitive::cylinder, base, r, h, Vec3(0, 0, 0), mat};
+}
 Primitive box(Vec3 c, Vec3 half, int mat) { return {Primitive::box, c, 0, 0, half, mat}; }
 
 }  // namespace
@@ -135,7 +137,8 @@ Scene make_scene(const std::string& name) {
   if (name == "bottle") {
     // Green glass with red liquid: glossy coat (F0 0.04, alpha 0.03) over a coloured body; a cylinder, so the
     // reflectance field is anisotropic (highlights move along the axis slowly, around it quickly).
-    s.materials = {floor, {Vec3(0.55, 0.06, 0.05), Vec3(0.05, 0.05, 0.05), 0.03, false},
+    s.materials = {floor,
+                   {Vec3(0.55, 0.06, 0.05), Vec3(0.05, 0.05, 0.05), 0.03, false},
                    {Vec3(0.05, 0.30, 0.08), Vec3(0.05, 0.05, 0.05), 0.03, false}};
     // Body, a domed shoulder (a sphere whose lower half hides in the body: its normals cover the upper
     // hemisphere, so every light direction puts a highlight on it), and the neck.
@@ -149,7 +152,8 @@ Scene make_scene(const std::string& name) {
                    {Vec3(0.15, 0.15, 0.18), Vec3(0.04, 0.04, 0.04), 0.08, false},  // black plastic
                    {Vec3(0.6, 0.55, 0.4), Vec3(0.04, 0.04, 0.04), 0.2, false}};    // beige plastic
     s.prims = {box(Vec3(0, 0, -0.6), Vec3(1.1, 1.1, 0.05), 0), box(Vec3(0.3, -0.4, -0.5), Vec3(0.25, 0.3, 0.05), 1),
-               box(Vec3(-0.3, 0.35, -0.4), Vec3(0.3, 0.25, 0.15), 2), box(Vec3(0.4, 0.5, -0.45), Vec3(0.15, 0.2, 0.1), 3)};
+               box(Vec3(-0.3, 0.35, -0.4), Vec3(0.3, 0.25, 0.15), 2),
+               box(Vec3(0.4, 0.5, -0.45), Vec3(0.15, 0.2, 0.1), 3)};
     for (int k = 0; k < 7; ++k)  // fins of a heat sink
       s.prims.push_back(box(Vec3(-0.1 + 0.09 * k, -0.3, -0.3), Vec3(0.012, 0.28, 0.25), 1));
     for (int k = 0; k < 6; ++k)  // pins
@@ -158,10 +162,14 @@ Scene make_scene(const std::string& name) {
     // A shiny ceramic teddy: spheres of every orientation, so every normal appears (the hard isotropic case).
     const Material ceramic{Vec3(0.7, 0.68, 0.62), Vec3(0.05, 0.05, 0.05), 0.05, false};
     s.materials = {floor, ceramic};
-    s.prims = {box(Vec3(0, 0, -0.95), Vec3(1.2, 1.2, 0.15), 0), sphere(Vec3(0, 0, -0.35), 0.45, 1),
-               sphere(Vec3(0, 0, 0.35), 0.32, 1),  sphere(Vec3(0.05, 0.24, 0.62), 0.11, 1),
-               sphere(Vec3(0.05, -0.24, 0.62), 0.11, 1), sphere(Vec3(0.22, 0.38, -0.2), 0.15, 1),
-               sphere(Vec3(0.22, -0.38, -0.2), 0.15, 1), sphere(Vec3(0.3, 0, 0.28), 0.1, 1)};
+    s.prims = {box(Vec3(0, 0, -0.95), Vec3(1.2, 1.2, 0.15), 0),
+               sphere(Vec3(0, 0, -0.35), 0.45, 1),
+               sphere(Vec3(0, 0, 0.35), 0.32, 1),
+               sphere(Vec3(0.05, 0.24, 0.62), 0.11, 1),
+               sphere(Vec3(0.05, -0.24, 0.62), 0.11, 1),
+               sphere(Vec3(0.22, 0.38, -0.2), 0.15, 1),
+               sphere(Vec3(0.22, -0.38, -0.2), 0.15, 1),
+               sphere(Vec3(0.3, 0, 0.28), 0.1, 1)};
   } else if (name == "mirror-sphere") {
     s.materials = {{Vec3(0, 0, 0), Vec3(0.9, 0.9, 0.9), 0, true}};
     s.prims = {sphere(Vec3(0, 0, 0), 0.9, 0)};
@@ -169,18 +177,20 @@ Scene make_scene(const std::string& name) {
     s.materials = {{Vec3(0.7, 0.7, 0.7), Vec3(0, 0, 0), 1, false}};
     s.prims = {sphere(Vec3(0, 0, 0), 0.9, 0)};
   } else if (name != "empty") {
-    throw Error("", "scene", "is \"" + name + "\"; expected bottle, board, figure, mirror-sphere, diffuse-sphere or empty");
+    throw Error("", "scene",
+                "is \"" + name + "\"; expected bottle, board, figure, mirror-sphere, diffuse-sphere or empty");
   }
   return s;
 }
 
-Image render(const Scene& scene, const Camera& cam, const Kernel& kernel, const Vec3& light_dir, const RenderOptions& opt) {
+Image render(const Scene& scene, const Camera& cam, const Kernel& kernel, const Vec3& light_dir,
+             const RenderOptions& opt) {
   Image img;
   img.width = opt.width, img.height = opt.height;
   img.rgb.assign(static_cast<size_t>(opt.width) * opt.height * 3, 0.f);
   const Vec3 V = cam.to_camera.normalized();
   const Vec3 R = Vec3(0, 0, 1).cross(V).normalized();  // image right
-  const Vec3 U = V.cross(R);                            // image up
+  const Vec3 U = V.cross(R);                           // image up
   const std::vector<KernelSample> samples = sample_kernel(kernel, light_dir, opt.kernel_rings);
   const double power = kernel.power();
 #pragma omp parallel for schedule(dynamic, 1)

@@ -10,18 +10,18 @@
 namespace rf {
 
 struct Material {
-  Vec3 diffuse{0, 0, 0};  // albedo
-  Vec3 f0{0, 0, 0};       // specular reflectance at normal incidence (Schlick)
-  double roughness = 0.1; // GGX alpha
-  bool mirror = false;    // perfect mirror: reflects the light's radiance profile directly
+  Vec3 diffuse{0, 0, 0};   // albedo
+  Vec3 f0{0, 0, 0};        // specular reflectance at normal incidence (Schlick)
+  double roughness = 0.1;  // GGX alpha
+  bool mirror = false;     // perfect mirror: reflects the light's radiance profile directly
 };
 
 struct Primitive {
   enum Kind { sphere, cylinder, box } kind;
-  Vec3 centre;          // sphere, box: centre; cylinder: centre of the base disc
-  double radius = 0;    // sphere, cylinder
-  double height = 0;    // cylinder (along +z, capped)
-  Vec3 half{0, 0, 0};   // box half extents (axis-aligned)
+  Vec3 centre;         // sphere, box: centre; cylinder: centre of the base disc
+  double radius = 0;   // sphere, cylinder
+  double height = 0;   // cylinder (along +z, capped)
+  Vec3 half{0, 0, 0};  // box half extents (axis-aligned)
   int material = 0;
 };
 
@@ -48,6 +48,7 @@ struct RenderOptions {
 };
 
 // The scene's linear radiance lit by `kernel` centred on `light_dir` (unit source power), one image.
-Image render(const Scene& scene, const Camera& cam, const Kernel& kernel, const Vec3& light_dir, const RenderOptions& opt);
+Image render(const Scene& scene, const Camera& cam, const Kernel& kernel, const Vec3& light_dir,
+             const RenderOptions& opt);
 
 }  // namespace rf

@@ -1,9 +1,10 @@
+#include "sim/scene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "light/interpolation.hpp"
-#include "sim/scene.hpp"
 #include "sphere/fixed_pattern.hpp"
 
 namespace rf {
@@ -104,10 +105,11 @@ Sweep sweep(int n, const char* kernel_name) {
 
 TEST(Effects, NarrowHighlightsBreakAt256AndJoinAt1025WideOnesDoNot) {
   const Sweep n256 = sweep(256, "narrow"), w256 = sweep(256, "wide"), n1025 = sweep(1025, "narrow");
-  std::printf("      highlight loss over a 30 degree sweep: narrow n=256 %.2f, wide n=256 %.2f, narrow n=1025 %.2f\n"
-              "      relative squared error against direct renders:  %.3f, %.3f, %.3f\n",
-              n256.flicker, w256.flicker, n1025.flicker, n256.rel_error, w256.rel_error, n1025.rel_error);
-  EXPECT_GT(n256.flicker, 2 * w256.flicker);  // broken highlights with the narrow kernel at 256 directions
+  std::printf(
+      "      highlight loss over a 30 degree sweep: narrow n=256 %.2f, wide n=256 %.2f, narrow n=1025 %.2f\n"
+      "      relative squared error against direct renders:  %.3f, %.3f, %.3f\n",
+      n256.flicker, w256.flicker, n1025.flicker, n256.rel_error, w256.rel_error, n1025.rel_error);
+  EXPECT_GT(n256.flicker, 2 * w256.flicker);     // broken highlights with the narrow kernel at 256 directions
   EXPECT_LT(n1025.flicker, 0.6 * n256.flicker);  // more continuous at 1025
   EXPECT_LT(w256.rel_error, n256.rel_error);
   EXPECT_LT(n1025.rel_error, n256.rel_error);

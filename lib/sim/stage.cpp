@@ -99,7 +99,10 @@ Image fisheye_photo(const Stage& s, int head, double pan_deg, double tilt_deg, i
       const double a = h.beam_half_angle_rad, az = 2 * M_PI * k / 32;
       const Vec3 d = std::cos(a) * b + std::sin(a) * (std::cos(az) * e1 + std::sin(az) * e2);
       Vec3 q;
-      if (!hit_cloth(s, h.position, d, &q)) { all = false; break; }
+      if (!hit_cloth(s, h.position, d, &q)) {
+        all = false;
+        break;
+      }
       double u, v;
       fisheye_uv(q.normalized(), &u, &v);
       const double px = u * R + C, py = C - v * R;

@@ -18,13 +18,13 @@ struct HeadPose {
   double pan_range_deg = 430;  // nominal ranges of the DMX values (JB-Lighting Varyscan P3)
   double tilt_range_deg = 270;
   double beam_half_angle_rad = 2.0 * M_PI / 180;  // the narrow spot's cone
-  double intensity = 1;        // beam intensity (W/sr), uniform within the cone
+  double intensity = 1;                           // beam intensity (W/sr), uniform within the cone
 };
 
 struct Stage {
   Vec3 dome_centre{0.3, -0.2, -0.5};  // the cloth: a sphere around (not centred on) the object ...
   double dome_radius = 2.5;
-  double floor_z = -0.5;              // ... cut by a dark floor
+  double floor_z = -0.5;  // ... cut by a dark floor
   std::vector<HeadPose> heads;
 };
 
@@ -40,11 +40,11 @@ Stage hidden_stage();
 Vec3 beam_dir(const HeadPose& h, double pan_deg, double tilt_deg);
 
 struct Spot {
-  bool on_cloth = false;      // false: the beam hits the floor
-  Vec3 point;                 // where the beam axis meets the cloth
-  Vec3 dir;                   // the light direction the object sees: the irradiance-weighted mean direction of
-                              // the spot (unit, from the object)
-  double irradiance = 0;      // at the object, from the whole spot (Lambertian cloth, albedo 1)
+  bool on_cloth = false;  // false: the beam hits the floor
+  Vec3 point;             // where the beam axis meets the cloth
+  Vec3 dir;               // the light direction the object sees: the irradiance-weighted mean direction of
+                          // the spot (unit, from the object)
+  double irradiance = 0;  // at the object, from the whole spot (Lambertian cloth, albedo 1)
 };
 Spot spot(const Stage& s, int head, double pan_deg, double tilt_deg);
 

@@ -68,9 +68,10 @@ DirectionSet read_set(const std::string& path, json* doc_out) {
       s.kernels.push_back(ds[i].value("kernel", ""));
       s.inserted.push_back(ds[i].value("iteration", 0));
       s.source_ids.push_back(ds[i].value("source_id", -1));
-      s.requested.push_back(ds[i].contains("requested_theta_rad")
-                                ? dir_from_theta_phi(ds[i]["requested_theta_rad"].get<double>(), ds[i]["requested_phi_rad"].get<double>())
-                                : Vec3::Constant(NAN));
+      s.requested.push_back(
+          ds[i].contains("requested_theta_rad")
+              ? dir_from_theta_phi(ds[i]["requested_theta_rad"].get<double>(), ds[i]["requested_phi_rad"].get<double>())
+              : Vec3::Constant(NAN));
     }
     if (doc_out) *doc_out = std::move(doc);
     return s;
@@ -91,7 +92,8 @@ json set_to_json(const DirectionSet& s) {
     }
     dirs.push_back(d);
   }
-  return json{{"schema", schema_id("set")}, {"convention", s.convention}, {"iteration", s.iteration}, {"directions", dirs}};
+  return json{
+      {"schema", schema_id("set")}, {"convention", s.convention}, {"iteration", s.iteration}, {"directions", dirs}};
 }
 
 }  // namespace rf

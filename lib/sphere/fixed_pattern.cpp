@@ -27,9 +27,9 @@ struct Rng {
 // Arrays are padded to a multiple of 8 with far-away points that contribute nothing but ~1e-150 to the energy.
 constexpr int kLanes = 8;
 __attribute__((target_clones("avx512f", "avx2", "default"))) void row_sums(const double* px, const double* py,
-                                                                           const double* pz, int n_padded,
-                                                                           double xi, double yi, double zi,
-                                                                           double zsign, int skip, double out[4]) {
+                                                                           const double* pz, int n_padded, double xi,
+                                                                           double yi, double zi, double zsign, int skip,
+                                                                           double out[4]) {
   double e[kLanes] = {}, gx[kLanes] = {}, gy[kLanes] = {}, gz[kLanes] = {};
   for (int j0 = 0; j0 < n_padded; j0 += kLanes) {
 #pragma omp simd
@@ -62,14 +62,20 @@ struct Charges {
   std::vector<double> row_e;       // energy of each row
 
   explicit Charges(int n_, bool mirrored_)
-      : n(n_), n_padded((n_ + kLanes - 1) / kLanes * kLanes), mirrored(mirrored_),
-        px(n_padded, 1e150), py(n_padded, 1e150), pz(n_padded, 1e150), row_e(n_) {}
+      : n(n_),
+        n_padded((n_ + kLanes - 1) / kLanes * kLanes),
+        mirrored(mirrored_),
+        px(n_padded, 1e150),
+        py(n_padded, 1e150),
+        pz(n_padded, 1e150),
+        row_e(n_) {}
 
   // max_force: largest tangential force on a charge; mean_radial: mean radial force (the force scale).
   // Returns +inf if a mirrored charge reached the horizon (infinite energy there).
   double eval(const std::vector<double>& x, std::vector<double>& g, double* max_force, double* mean_radial = nullptr) {
     for (int i = 0; i < n; ++i) {
-      const double inv = 1.0 / std::sqrt(x[3 * i] * x[3 * i] + x[3 * i + 1] * x[3 * i + 1] + x[3 * i + 2] * x[3 * i + 2]);
+      const double inv =
+          1.0 / std::sqrt(x[3 * i] * x[3 * i] + x[3 * i + 1] * x[3 * i + 1] + x[3 * i + 2] * x[3 * i + 2]);
       px[i] = x[3 * i] * inv;
       py[i] = x[3 * i + 1] * inv;
       pz[i] = x[3 * i + 2] * inv;
@@ -209,7 +215,8 @@ void nearest_neighbour_angles(const std::vector<Vec3>& dirs, double* min_rad, do
     // angle from the chord for accuracy at small separations
     double best_angle = M_PI;
     for (int j = 0; j < n; ++j)
-      if (j != i && dirs[i].dot(dirs[j]) >= best - 1e-12) best_angle = std::min(best_angle, angle_between(dirs[i], dirs[j]));
+      if (j != i && dirs[i].dot(dirs[j]) >= best - 1e-12)
+        best_angle = std::min(best_angle, angle_between(dirs[i], dirs[j]));
     nn[i] = best_angle;
   }
   double mn = n > 1 ? M_PI : 0, sum = 0;

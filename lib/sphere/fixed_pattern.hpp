@@ -18,8 +18,8 @@ enum class PatternMode {
 };
 
 struct PatternOptions {
-  int count = 256;       // hemisphere mode: directions; sphere mode: ignored when charges > 0 (default 2*count)
-  int charges = 0;       // sphere mode: charges on the whole sphere (0 = 2*count)
+  int count = 256;  // hemisphere mode: directions; sphere mode: ignored when charges > 0 (default 2*count)
+  int charges = 0;  // sphere mode: charges on the whole sphere (0 = 2*count)
   PatternMode mode = PatternMode::hemisphere;
   uint64_t seed = 1;
   int max_iterations = 20000;
@@ -31,7 +31,7 @@ struct Pattern {
   int charges = 0;               // charges on the whole sphere in the final configuration
   double energy = 0;             // Coulomb energy sum 1/r_ij of all charges (unit sphere)
   int iterations = 0;
-  double max_force = 0;          // largest tangential force on a charge at the end
+  double max_force = 0;                    // largest tangential force on a charge at the end
   double min_nn_rad = 0, mean_nn_rad = 0;  // nearest-neighbour angles among `directions`
 };
 

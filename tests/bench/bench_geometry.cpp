@@ -1,12 +1,11 @@
 // make bench: triangulate, weights and fixed-pattern, time beside quality, each case in its own process so its
 // peak memory is its own. Anchors measured in the same run: bare Qhull on the same points for triangulate.
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <libqhullcpp/Qhull.h>
 #include <libqhullcpp/QhullFacetList.h>
 #include <libqhullcpp/QhullVertexSet.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -101,8 +100,9 @@ void bench_weights(int n, const Image& map, const char* map_name) {
     err = std::max(err, std::abs(sum - w.upper[c]) / w.upper[c]);
   }
   const double texels = static_cast<double>(map.width) * map.height;
-  std::printf("weights       %8d dirs  %9.1f ms  %s %dx%d  %5.1f ns/texel  %7.1f MB  |sum k - integral|/integral %.1e\n",
-              n, 1e3 * secs, map_name, map.width, map.height, 1e9 * secs / texels, peak_mb(), err);
+  std::printf(
+      "weights       %8d dirs  %9.1f ms  %s %dx%d  %5.1f ns/texel  %7.1f MB  |sum k - integral|/integral %.1e\n", n,
+      1e3 * secs, map_name, map.width, map.height, 1e9 * secs / texels, peak_mb(), err);
 }
 
 void bench_pattern(int n) {
@@ -114,10 +114,11 @@ void bench_pattern(int n) {
   // E(M) ~ M^2/2 - 0.5523 M^1.5 (the mirror constraint costs a little above it), and the separation spread.
   const double M = p.charges;
   const double e_asym = M * M / 2 - 0.5523 * std::pow(M, 1.5);
-  std::printf("fixed-pattern %8d dirs  %9.1f ms  %5d iterations  %7.1f MB  energy %.6g (%.2e above asymptotic), "
-              "min/mean nn %.3f/%.3f deg\n",
-              n, 1e3 * secs, p.iterations, peak_mb(), p.energy, (p.energy - e_asym) / e_asym,
-              p.min_nn_rad * 180 / M_PI, p.mean_nn_rad * 180 / M_PI);
+  std::printf(
+      "fixed-pattern %8d dirs  %9.1f ms  %5d iterations  %7.1f MB  energy %.6g (%.2e above asymptotic), "
+      "min/mean nn %.3f/%.3f deg\n",
+      n, 1e3 * secs, p.iterations, peak_mb(), p.energy, (p.energy - e_asym) / e_asym, p.min_nn_rad * 180 / M_PI,
+      p.mean_nn_rad * 180 / M_PI);
 }
 
 }  // namespace

@@ -9,11 +9,11 @@
 #include <fstream>
 #include <string>
 
+#include "capture/replay.hpp"
 #include "core/manifest.hpp"
 #include "hdr/bracket.hpp"
 #include "image/exr.hpp"
 #include "mesh/triangulation_io.hpp"
-#include "capture/replay.hpp"
 #include "sphere/direction_set.hpp"
 
 namespace {

@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
     double mean = 0;
     for (double q : r) e.push_back(std::abs(q / scale - 1)), mean += e.back() / r.size();
     std::sort(e.begin(), e.end());
-    std::printf("{\"n\": %zu, \"scale\": %.9g, \"mean\": %.6g, \"p90\": %.6g, \"worst\": %.6g}\n", r.size(), scale, mean,
-                e[e.size() * 9 / 10], e.back());
+    std::printf("{\"n\": %zu, \"scale\": %.9g, \"mean\": %.6g, \"p90\": %.6g, \"worst\": %.6g}\n", r.size(), scale,
+                mean, e[e.size() * 9 / 10], e.back());
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "exr-rel: %s\n", ex.what());
     return 1;

@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
       for (int x = 0; x < b.width; ++x) {
         int px = 0;
         for (int c = 0; c < 3; ++c)
-          px = std::max(px, std::abs(a.rgb[((size_t)(y + oy) * a.width + x + ox) * 3 + c] - b.rgb[((size_t)y * b.width + x) * 3 + c]));
+          px = std::max(px, std::abs(a.rgb[((size_t)(y + oy) * a.width + x + ox) * 3 + c] -
+                                     b.rgb[((size_t)y * b.width + x) * 3 + c]));
         worst = std::max(worst, px), sum += px, over += px > t;
       }
     std::printf("{\"max\": %d, \"mean\": %.4f, \"over\": %d, \"pixels\": %d}\n", worst, sum / (b.width * b.height),

@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <thread>
 
+#include "calib/aim.hpp"
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
-#include "calib/aim.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
@@ -20,13 +20,18 @@ int main(int argc, char** argv) {
   bool no_wait = false;
   tool.app.add_option("--rig", rig_path, "the heads (rf/rig/1)")->capture_default_str();
   tool.app.add_option("--calibration", cal_path, "the calibration (rf/calibration/1)")->capture_default_str();
-  tool.app.add_option("--state", state_path, "the rig's last state, read and rewritten (rf/rig-state/1)")->capture_default_str();
-  tool.app.add_option("--dmx", dmx, "sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], ola[:UNIVERSE], udmx or enttec[:SERIAL]")->capture_default_str();
+  tool.app.add_option("--state", state_path, "the rig's last state, read and rewritten (rf/rig-state/1)")
+      ->capture_default_str();
+  tool.app
+      .add_option("--dmx", dmx,
+                  "sim, sacn:HOST[:UNIVERSE], artnet:HOST[:UNIVERSE], ola[:UNIVERSE], udmx or enttec[:SERIAL]")
+      ->capture_default_str();
   tool.app.add_option("--set", set_path, "the direction comes from this set ...");
   tool.app.add_option("--id", id, "... with this id");
   tool.app.add_option("--theta-deg", theta_deg, "or the direction: angle from the zenith");
   tool.app.add_option("--phi-deg", phi_deg, "azimuth")->capture_default_str();
-  tool.app.add_option("--kernel", kernel, "narrow, wide, or a kernel file with iris_percent and frost")->capture_default_str();
+  tool.app.add_option("--kernel", kernel, "narrow, wide, or a kernel file with iris_percent and frost")
+      ->capture_default_str();
   tool.app.add_option("--head", head_name, "this head (rig-plan's choice) instead of the calibration's preferred one");
   tool.app.add_flag("--no-wait", no_wait, "send and return; do not wait for the head to settle");
   tool.app.add_option("-o,--output", out, "aim record (rf/aim/1), - for stdout")->capture_default_str();

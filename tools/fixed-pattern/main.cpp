@@ -1,19 +1,23 @@
 // fixed-pattern: N light directions on the upper hemisphere from charges at equilibrium (paper section 7).
-#include "core/manifest.hpp"
 #include "cli/tool.hpp"
+#include "core/manifest.hpp"
 #include "sphere/direction_set.hpp"
 #include "sphere/fixed_pattern.hpp"
 
 int main(int argc, char** argv) {
-  rf::Tool tool("fixed-pattern", "Evenly spread light directions on the upper hemisphere (virtual charges at equilibrium).");
+  rf::Tool tool("fixed-pattern",
+                "Evenly spread light directions on the upper hemisphere (virtual charges at equilibrium).");
   rf::PatternOptions opt;
   std::string mode = "hemisphere", kernel = "narrow", out = "-";
   tool.app.add_option("-n,--count", opt.count, "directions on the hemisphere (sphere mode: about this many)")
-      ->required()->check(CLI::Range(2, 1000000));
-  tool.app.add_option("--mode", mode,
-                      "hemisphere: exactly N, each charge mirrored below the horizon; sphere: the paper's, 2N "
-                      "charges on the whole sphere, keep z >= 0 (the count varies)")
-      ->check(CLI::IsMember({"hemisphere", "sphere"}))->capture_default_str();
+      ->required()
+      ->check(CLI::Range(2, 1000000));
+  tool.app
+      .add_option("--mode", mode,
+                  "hemisphere: exactly N, each charge mirrored below the horizon; sphere: the paper's, 2N "
+                  "charges on the whole sphere, keep z >= 0 (the count varies)")
+      ->check(CLI::IsMember({"hemisphere", "sphere"}))
+      ->capture_default_str();
   tool.app.add_option("--charges", opt.charges, "sphere mode: charges on the whole sphere (default 2N)")
       ->check(CLI::Range(2, 2000000));
   tool.app.add_option("--seed", opt.seed, "pseudo-random start")->capture_default_str();
@@ -31,10 +35,14 @@ int main(int argc, char** argv) {
       set.inserted.push_back(0);
     }
     rf::json doc = rf::set_to_json(set);
-    doc["pattern"] = {{"mode", mode},           {"count", static_cast<int>(p.directions.size())},
-                      {"charges", p.charges},   {"seed", opt.seed},
-                      {"energy", p.energy},     {"iterations", p.iterations},
-                      {"max_force", p.max_force}, {"min_nn_rad", p.min_nn_rad},
+    doc["pattern"] = {{"mode", mode},
+                      {"count", static_cast<int>(p.directions.size())},
+                      {"charges", p.charges},
+                      {"seed", opt.seed},
+                      {"energy", p.energy},
+                      {"iterations", p.iterations},
+                      {"max_force", p.max_force},
+                      {"min_nn_rad", p.min_nn_rad},
                       {"mean_nn_rad", p.mean_nn_rad}};
     doc["producer"] = rf::producer(tool.name(), tool.args(), {});
     rf::write_manifest(out, doc, "set");

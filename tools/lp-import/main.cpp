@@ -4,19 +4,21 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "capture/replay.hpp"
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
-#include "capture/replay.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
-  rf::Tool tool("lp-import", "Turn an RTI capture (.lp and its images) into a dense set folder: set.json, images/, SOURCE.txt.");
+  rf::Tool tool("lp-import",
+                "Turn an RTI capture (.lp and its images) into a dense set folder: set.json, images/, SOURCE.txt.");
   std::string lp, out_dir;
   bool strict = false;
   tool.app.add_option("LP", lp, "the capture's .lp file")->required();
-  tool.app.add_option("-o,--out-dir", out_dir, "the folder to write (set.json, images/<id>.exr, SOURCE.txt)")->required();
+  tool.app.add_option("-o,--out-dir", out_dir, "the folder to write (set.json, images/<id>.exr, SOURCE.txt)")
+      ->required();
   tool.app.add_flag("--strict", strict, "refuse what is otherwise a note (see replay --help)");
   return tool.run(argc, argv, [&] {
     std::vector<std::string> notes;
@@ -37,9 +39,10 @@ int main(int argc, char** argv) {
       for (float v : img.rgb) lit = lit || v != 0;
       if (i == 0) width = img.width, height = img.height;
       if (img.width != width || img.height != height)
-        throw rf::Error(src.files[i], "", "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
-                                              src.files[0] + ") " + std::to_string(width) + "x" + std::to_string(height) +
-                                              ": a capture's images must all be one size");
+        throw rf::Error(src.files[i], "",
+                        "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
+                            src.files[0] + ") " + std::to_string(width) + "x" + std::to_string(height) +
+                            ": a capture's images must all be one size");
       img.attrs["id"] = std::to_string(src.ids[i]);
       img.attrs["kernel"] = src.kernel;
       img.attrs["theta_rad"] = rf::attr_number(rf::theta_of(src.dirs[i]));
@@ -52,14 +55,17 @@ int main(int argc, char** argv) {
       set.kernels.push_back(src.kernel);
       set.inserted.push_back(0);
       char line[96];
-      std::snprintf(line, sizeof line, "%d  %.9f %.9f %.9f  ", src.ids[i], src.dirs[i].x(), src.dirs[i].y(), src.dirs[i].z());
+      std::snprintf(line, sizeof line, "%d  %.9f %.9f %.9f  ", src.ids[i], src.dirs[i].x(), src.dirs[i].y(),
+                    src.dirs[i].z());
       source += line + src.files[i] + "\n";
     }
     if (!lit)
-      throw rf::Error(lp, "", "every image of the capture is black: nothing was recorded (look at the exposure, or the files)");
+      throw rf::Error(lp, "",
+                      "every image of the capture is black: nothing was recorded (look at the exposure, or the files)");
     rf::json doc = rf::set_to_json(set);
     doc["producer"] = rf::producer(tool.name(), tool.args(), {lp});
     // the images first, the set (what makes the folder a dense set) last
-    rf::write_all({{out_dir + "/SOURCE.txt", source}, {out_dir + "/set.json", rf::manifest_text(out_dir + "/set.json", doc, "set")}});
+    rf::write_all({{out_dir + "/SOURCE.txt", source},
+                   {out_dir + "/set.json", rf::manifest_text(out_dir + "/set.json", doc, "set")}});
   });
 }

@@ -2,10 +2,10 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
 #include "field/field.hpp"
 #include "image/exr.hpp"
 #include "light/target.hpp"
@@ -30,35 +30,45 @@ int main(int argc, char** argv) {
       ->required();
   tool.app.add_option("--inner", inner_out, "inner products of this iteration, for the next (rf/inner/1)");
   tool.app.add_option("--cache", cache_path, "inner products of the previous iteration (reused when present)");
-  tool.app.add_option("--stats", stats_path, "what the caches saved this run: pairs computed and reused, images read "
+  tool.app.add_option("--stats", stats_path,
+                      "what the caches saved this run: pairs computed and reused, images read "
                       "and from the analysis cache (rf/refine-stats/1)");
-  tool.app.add_option("-m", opt.m, "directions added per iteration")->capture_default_str()->check(CLI::Range(1, 100000));
+  tool.app.add_option("-m", opt.m, "directions added per iteration")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   tool.app.add_option("--min-radius-deg", min_radius_deg, "do not refine triangles with a smaller circumradius")
-      ->check(CLI::Range(0.0, 90.0))->capture_default_str();
+      ->check(CLI::Range(0.0, 90.0))
+      ->capture_default_str();
   tool.app.add_option("--tolerance", opt.tolerance, "triangles whose relative error is below this are done")
-      ->check(rf::non_negative())->capture_default_str();
+      ->check(rf::non_negative())
+      ->capture_default_str();
   tool.app.add_option("--budget", opt.budget, "images at most (0: no limit)")->capture_default_str();
   tool.app.add_option("--plateau", opt.plateau, "stop when the total error falls by less than this fraction ...")
       ->capture_default_str();
   tool.app.add_option("--patience", opt.patience, "... in this many iterations in a row")->capture_default_str();
-  tool.app.add_option("--error", measure,
-                      "direction error: loo (leave-one-out: the interpolation's own prediction from the others), "
-                      "loo-area / loo-area2 (a triangle's corners' sum times its solid angle / squared), projection "
-                      "(the paper's Eq. 7)")
-      ->capture_default_str()->check(CLI::IsMember({"loo", "loo-area", "loo-area2", "projection"}));
+  tool.app
+      .add_option("--error", measure,
+                  "direction error: loo (leave-one-out: the interpolation's own prediction from the others), "
+                  "loo-area / loo-area2 (a triangle's corners' sum times its solid angle / squared), projection "
+                  "(the paper's Eq. 7)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"loo", "loo-area", "loo-area2", "projection"}));
   tool.app.add_option("--scheme", scheme, "the interpolation leave-one-out predicts with: solid-angle or planar")
-      ->capture_default_str()->check(CLI::IsMember({"solid-angle", "planar"}));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"solid-angle", "planar"}));
   tool.app.add_option("--light", light_path,
                       "the environment map the field will be relit in, when known (OpenEXR): with loo-area2, a "
                       "triangle's corners' sum times the square of the light's energy over it");
   tool.app.add_option("--light-projection", light_proj, "its projection: latlong, angular, fisheye")
-      ->capture_default_str()->check(CLI::IsMember({"latlong", "angular", "fisheye"}));
+      ->capture_default_str()
+      ->check(CLI::IsMember({"latlong", "angular", "fisheye"}));
   tool.app.add_option("--light-rotate-deg", light_rotate_deg, "the light turned about the vertical axis")
       ->capture_default_str();
   std::string pool_path;
-  tool.app.add_option("--pool", pool_path,
-                      "a replay source's pool (replay split): each new direction is the unused source direction nearest "
-                      "the circumcentre, inside the triangle's circumcircle");
+  tool.app.add_option(
+      "--pool", pool_path,
+      "a replay source's pool (replay split): each new direction is the unused source direction nearest "
+      "the circumcentre, inside the triangle's circumcircle");
   tool.app.add_option("--analysis-cache", opt.analysis_cache,
                       "keep the images as the analysis sees them (cropped, box-filtered, raw floats) in this folder, "
                       "each entry used only while its image file is unchanged");
@@ -79,7 +89,8 @@ int main(int argc, char** argv) {
       next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
       rf::json errors = rf::stopped_errors_to_json(set_doc["stopped"]);
       errors["set"] = set_path, errors["triangulation"] = tri_path, errors["iteration"] = set.iteration;
-      std::vector<std::pair<std::string, std::string>> files{{errors_path, rf::manifest_text(errors_path, errors, "errors")}};
+      std::vector<std::pair<std::string, std::string>> files{
+          {errors_path, rf::manifest_text(errors_path, errors, "errors")}};
       // the same set, so the same inner products: passed on, so that every iteration has its side outputs
       if (!inner_out.empty() && !cache_path.empty() && rf::file_exists(cache_path))
         files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::read_manifest(cache_path, "inner"), "inner"));
@@ -109,7 +120,9 @@ int main(int argc, char** argv) {
     }
     // what the inner products were computed from: a cache of other images (folder, size, crop, filter) is not used
     const auto [w0, h0] = rf::exr_size(rf::image_path(opt.images, set.ids.at(0)));
-    const rf::json config{{"folder", opt.images}, {"size", {w0, h0}}, {"roi", {opt.roi.x, opt.roi.y, opt.roi.w, opt.roi.h}},
+    const rf::json config{{"folder", opt.images},
+                          {"size", {w0, h0}},
+                          {"roi", {opt.roi.x, opt.roi.y, opt.roi.w, opt.roi.h}},
                           {"box", opt.box}};
     rf::InnerProducts cache, inner;
     if (!cache_path.empty() && rf::file_exists(cache_path)) {
@@ -123,21 +136,23 @@ int main(int argc, char** argv) {
       prev_total = set_doc["refinement"]["total_error"].get<double>();
       prev_plateau = set_doc["refinement"]["plateau_count"].get<int>();
     }
-    const rf::RefineResult r = rf::with_file(set_path, [&] {
-      return rf::refine(set, tri, opt, cache, inner, prev_total, prev_plateau);
-    });
+    const rf::RefineResult r =
+        rf::with_file(set_path, [&] { return rf::refine(set, tri, opt, cache, inner, prev_total, prev_plateau); });
     rf::json errors = rf::errors_to_json(r, tri, opt.measure);
     errors["set"] = set_path, errors["triangulation"] = tri_path, errors["iteration"] = set.iteration;
     errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     // all three or none: errors and inner products first, the next set (the make target) last
-    std::vector<std::pair<std::string, std::string>> files{{errors_path, rf::manifest_text(errors_path, errors, "errors")}};
-    if (!inner_out.empty()) files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::inner_to_json(inner, config), "inner"));
+    std::vector<std::pair<std::string, std::string>> files{
+        {errors_path, rf::manifest_text(errors_path, errors, "errors")}};
+    if (!inner_out.empty())
+      files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::inner_to_json(inner, config), "inner"));
     rf::json next = rf::set_to_json(r.next);
-    next["refinement"] = {{"error", rf::error_measure_name(opt.measure)}, {"total_error", r.total_error},
+    next["refinement"] = {{"error", rf::error_measure_name(opt.measure)},
+                          {"total_error", r.total_error},
                           {"plateau_count", r.plateau_count}};
     if (!light_path.empty())
-      next["refinement"]["light"] = {{"file", light_path}, {"projection", light_proj},
-                                     {"rotate_rad", light_rotate_deg * M_PI / 180}};
+      next["refinement"]["light"] = {
+          {"file", light_path}, {"projection", light_proj}, {"rotate_rad", light_rotate_deg * M_PI / 180}};
     if (!r.stop.empty()) next["stopped"] = r.stop;
     next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     files.emplace_back(out, rf::manifest_text(out, next, "set"));
@@ -145,8 +160,8 @@ int main(int argc, char** argv) {
     // what the caches saved this run: a fact about the run, not the result, so not in errors.json (which must be
     // the same whether the run was interrupted or not)
     if (!stats_path.empty()) {
-      rf::json st{{"schema", rf::schema_id("refine-stats")}, {"pairs_computed", r.pairs_computed},
-                  {"pairs_reused", r.pairs_reused}, {"images_read", r.images_read},
+      rf::json st{{"schema", rf::schema_id("refine-stats")},  {"pairs_computed", r.pairs_computed},
+                  {"pairs_reused", r.pairs_reused},           {"images_read", r.images_read},
                   {"images_from_cache", r.images_from_cache}, {"directions", set.ids.size()}};
       rf::write_manifest(stats_path, st, "refine-stats");
     }

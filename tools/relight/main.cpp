@@ -1,14 +1,14 @@
 // relight: the field in a target light, I = sum_i k_i I_i (paper Eq. 4); or a point light turning about the
 // vertical axis (Fig. 4), one numbered EXR per step.
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <sstream>
-#include <cstdio>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
-#include "cli/tool.hpp"
 #include "field/field.hpp"
 #include "light/interpolation.hpp"
 #include "mesh/triangulation_io.hpp"
@@ -22,11 +22,16 @@ int main(int argc, char** argv) {
       ->required();
   tool.app.add_option("--images", images, "folder of the field's images, <id>.exr")->capture_default_str();
   tool.app.add_option("-o,--output", out, "relit image (OpenEXR)");
-  tool.app.add_option("--sequence-deg", seq, "THETA,PHI_FROM,PHI_TO,STEP: a point light turning about the vertical "
-                                             "axis; writes <out-dir>/frame_NNNN.exr")->delimiter(',')->expected(4);
+  tool.app
+      .add_option("--sequence-deg", seq,
+                  "THETA,PHI_FROM,PHI_TO,STEP: a point light turning about the vertical "
+                  "axis; writes <out-dir>/frame_NNNN.exr")
+      ->delimiter(',')
+      ->expected(4);
   tool.app.add_option("--out-dir", out_dir, "folder for --sequence-deg frames");
   tool.app.add_option("--scheme", scheme_s, "interpolation for --sequence-deg: solid-angle or planar")
-      ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
+      ->check(CLI::IsMember({"solid-angle", "planar"}))
+      ->capture_default_str();
   tool.app.add_flag("--half", half, "write half floats (default: float)");
   tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
@@ -41,7 +46,9 @@ int main(int argc, char** argv) {
       std::set<int> seen;
       for (const auto& w : doc["weights"])
         if (!seen.insert(w["id"].get<int>()).second)
-          throw rf::Error(in, "weights", "lists id " + std::to_string(w["id"].get<int>()) + " twice (weights writes one entry per id)");
+          throw rf::Error(
+              in, "weights",
+              "lists id " + std::to_string(w["id"].get<int>()) + " twice (weights writes one entry per id)");
       for (const auto& w : doc["weights"])
         terms.push_back({rf::image_path(images, w["id"].get<int>()), {w["k"][0], w["k"][1], w["k"][2]}});
       rf::Image img;
@@ -53,12 +60,15 @@ int main(int argc, char** argv) {
       rf::write_exr(out, img, format);
       return;
     }
-    if (seq.size() != 4 || out_dir.empty()) throw rf::UsageError("", "a triangulation needs --sequence-deg and --out-dir");
+    if (seq.size() != 4 || out_dir.empty())
+      throw rf::UsageError("", "a triangulation needs --sequence-deg and --out-dir");
     if (!(seq[3] > 0)) throw rf::UsageError("--sequence-deg", "the step must be positive");
-    if (!(seq[2] >= seq[1])) throw rf::UsageError("--sequence-deg", "PHI_TO is below PHI_FROM; give them in increasing order");
+    if (!(seq[2] >= seq[1]))
+      throw rf::UsageError("--sequence-deg", "PHI_TO is below PHI_FROM; give them in increasing order");
     const double count = std::floor((seq[2] - seq[1]) / seq[3] + 1e-9) + 1;
     if (!(count <= 100000))
-      throw rf::UsageError("--sequence-deg", "makes " + (std::ostringstream() << count).str() + " frames; at most 100000 (a larger STEP?)");
+      throw rf::UsageError("--sequence-deg", "makes " + (std::ostringstream() << count).str() +
+                                                 " frames; at most 100000 (a larger STEP?)");
     const rf::Triangulation t = rf::read_tri(in);
     const rf::Locator loc(t);
     const rf::Scheme scheme = rf::parse_scheme(scheme_s);

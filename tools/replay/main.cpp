@@ -6,15 +6,16 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "capture/replay.hpp"
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
-#include "capture/replay.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
-  rf::Tool tool("replay", "Replay camera: answer each direction of a set with an image of a dense data set, each used once.");
+  rf::Tool tool("replay",
+                "Replay camera: answer each direction of a set with an image of a dense data set, each used once.");
   std::string source, set_path, out_dir, record, pool_path, out;
   int id = -1;
   bool strict = false;
@@ -26,20 +27,26 @@ int main(int argc, char** argv) {
   app.add_option("--id", id, "only this id");
   app.add_option("--out-dir", out_dir, "write <dir>/<id>.exr (linear), skipping those already there");
   app.add_option("--record", record, "capture manifest (rf/capture/1) to write once all are done");
-  app.add_flag("--strict", strict, ".lp: refuse what is otherwise a note (vectors not of unit length, lights just below "
+  app.add_flag("--strict", strict,
+               ".lp: refuse what is otherwise a note (vectors not of unit length, lights just below "
                "the horizon, a count that differs from the entries, missing images)");
-  auto* split = app.add_subcommand("split", "hold a reference out of the source: the reference set and the pool the field is captured from");
+  auto* split = app.add_subcommand(
+      "split", "hold a reference out of the source: the reference set and the pool the field is captured from");
   split->add_option("SOURCE", source, "the dense data set")->required();
   split->add_option("--ref-fraction", fraction, "the part of the source held out as the reference (0: none)")
-      ->check(CLI::Range(0.0, 0.9))->capture_default_str();
+      ->check(CLI::Range(0.0, 0.9))
+      ->capture_default_str();
   split->add_option("--seed", seed, "the draw's seed")->capture_default_str();
-  split->add_option("--pool", pool_path, "the rest: the directions the field may be captured from (rf/set/1)")->required();
+  split->add_option("--pool", pool_path, "the rest: the directions the field may be captured from (rf/set/1)")
+      ->required();
   split->add_option("-o,--output", out, "the reference set (rf/set/1)")->required();
-  auto* snap = app.add_subcommand("snap", "move each direction of a set onto the nearest source direction not used yet");
+  auto* snap =
+      app.add_subcommand("snap", "move each direction of a set onto the nearest source direction not used yet");
   snap->add_option("SOURCE", source, "the dense data set")->required();
   snap->add_option("--set", set_path, "the directions asked for (rf/set/1)")->required();
   snap->add_option("--pool", pool_path, "answer only from these (replay split's pool)");
-  snap->add_option("-o,--output", out, "the set as the camera lights it, each request kept beside its direction")->required();
+  snap->add_option("-o,--output", out, "the set as the camera lights it, each request kept beside its direction")
+      ->required();
   for (auto* sub : {split, snap}) sub->add_flag("--strict", strict, "as for the capture");
   return tool.run(argc, argv, [&] {
     std::vector<std::string> notes;
@@ -49,12 +56,16 @@ int main(int argc, char** argv) {
     if (split->parsed()) {
       const rf::SourceSplit sp = rf::split_source(src, fraction, seed, source);
       const rf::DirectionSet &pool = sp.pool, &reference = sp.reference;
-      const rf::json split_doc{{"source", source}, {"ref_fraction", fraction}, {"seed", seed},
-                               {"pool", pool.ids.size()}, {"reference", reference.ids.size()}};
+      const rf::json split_doc{{"source", source},
+                               {"ref_fraction", fraction},
+                               {"seed", seed},
+                               {"pool", pool.ids.size()},
+                               {"reference", reference.ids.size()}};
       rf::json pool_doc = rf::set_to_json(pool), ref_doc = rf::set_to_json(reference);
       pool_doc["split"] = ref_doc["split"] = split_doc;
       pool_doc["producer"] = ref_doc["producer"] = rf::producer(tool.name(), tool.args(), {source});
-      rf::write_all({{pool_path, rf::manifest_text(pool_path, pool_doc, "set")}, {out, rf::manifest_text(out, ref_doc, "set")}});
+      rf::write_all(
+          {{pool_path, rf::manifest_text(pool_path, pool_doc, "set")}, {out, rf::manifest_text(out, ref_doc, "set")}});
       return;
     }
     if (set_path.empty()) throw CLI::RequiredError("--set");
@@ -65,8 +76,10 @@ int main(int argc, char** argv) {
       if (!pool_path.empty()) allowed = rf::pool_mask(src, rf::read_set(pool_path), pool_path);
       const rf::Snapped sn = rf::snap_set(src, set, allowed, set_path);
       if (sn.far)
-        std::fprintf(stderr, "replay: %s: %d of %zu requests moved farther than the source's spacing (%.2f degrees), up "
-                             "to %.2f degrees\n", source.c_str(), sn.far, set.ids.size(), sn.spacing_rad * 180 / M_PI, sn.worst_rad * 180 / M_PI);
+        std::fprintf(stderr,
+                     "replay: %s: %d of %zu requests moved farther than the source's spacing (%.2f degrees), up "
+                     "to %.2f degrees\n",
+                     source.c_str(), sn.far, set.ids.size(), sn.spacing_rad * 180 / M_PI, sn.worst_rad * 180 / M_PI);
       rf::json doc = rf::set_to_json(sn.set);
       for (const char* key : {"pattern", "refinement", "stopped"})
         if (set_doc.contains(key)) doc[key] = set_doc[key];
@@ -96,9 +109,10 @@ int main(int argc, char** argv) {
       if (!rf::keep_existing_image(tool.name(), path, first.width, first.height)) {
         rf::Image img = rf::read_source_image(src, k);
         if (img.width != first.width || img.height != first.height)
-          throw rf::Error(src.files[k], "", "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
-                                                src.files[0] + ") " + std::to_string(first.width) + "x" + std::to_string(first.height) +
-                                                ": a capture's images must all be one size");
+          throw rf::Error(src.files[k], "",
+                          "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
+                              src.files[0] + ") " + std::to_string(first.width) + "x" + std::to_string(first.height) +
+                              ": a capture's images must all be one size");
         width = img.width, height = img.height;
         img.attrs["id"] = std::to_string(set.ids[i]);
         img.attrs["kernel"] = src.kernel;
@@ -110,8 +124,12 @@ int main(int argc, char** argv) {
         img.attrs["convention"] = src.convention;
         rf::write_exr(path, img, rf::PixelFormat::float32);
       }
-      imgs.push_back({{"id", set.ids[i]}, {"file", path}, {"theta_rad", rf::theta_of(src.dirs[k])},
-                      {"phi_rad", rf::phi_of(src.dirs[k])}, {"source_id", src.ids[k]}, {"angle_to_request_rad", off}});
+      imgs.push_back({{"id", set.ids[i]},
+                      {"file", path},
+                      {"theta_rad", rf::theta_of(src.dirs[k])},
+                      {"phi_rad", rf::phi_of(src.dirs[k])},
+                      {"source_id", src.ids[k]},
+                      {"angle_to_request_rad", off}});
     }
     if (imgs.empty()) throw rf::Error(set_path, "directions", "has no id " + std::to_string(id));
     // the field triangulates the set's directions: a request answered from elsewhere is an image placed where it was
@@ -120,9 +138,10 @@ int main(int argc, char** argv) {
       const double spacing = rf::median_nearest_angle_rad(src.dirs);
       int far = 0;
       for (const auto& e : imgs) far += e["angle_to_request_rad"].get<double>() > spacing;
-      std::fprintf(stderr, "replay: %s: %d of %zu requests were lit from another direction, up to %.2f degrees away (%d "
-                           "farther than the source's spacing, %.2f degrees): the capture manifest says where; `replay "
-                           "snap` first makes the set the directions lit\n",
+      std::fprintf(stderr,
+                   "replay: %s: %d of %zu requests were lit from another direction, up to %.2f degrees away (%d "
+                   "farther than the source's spacing, %.2f degrees): the capture manifest says where; `replay "
+                   "snap` first makes the set the directions lit\n",
                    source.c_str(), moved, imgs.size(), worst * 180 / M_PI, far, spacing * 180 / M_PI);
     }
     if (record.empty()) return;
@@ -130,8 +149,13 @@ int main(int argc, char** argv) {
       const rf::Image one = rf::read_exr(imgs[0]["file"].get<std::string>());
       width = one.width, height = one.height;
     }
-    rf::json doc{{"schema", rf::schema_id("capture")}, {"camera", "replay:" + source}, {"kernel", src.kernel},
-                 {"width", width}, {"height", height}, {"set", set_path}, {"images", imgs}};
+    rf::json doc{{"schema", rf::schema_id("capture")},
+                 {"camera", "replay:" + source},
+                 {"kernel", src.kernel},
+                 {"width", width},
+                 {"height", height},
+                 {"set", set_path},
+                 {"images", imgs}};
     doc["producer"] = rf::producer(tool.name(), tool.args(), {source, set_path});
     rf::write_manifest(record, doc, "capture");
   });

@@ -2,15 +2,15 @@
 // --by-iteration plans each iteration's new directions on its own, in turn, as an adaptive session takes them.
 #include <cstdio>
 
+#include "capture/plan.hpp"
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
-#include "capture/plan.hpp"
 #include "sphere/direction_set.hpp"
 
-
 int main(int argc, char** argv) {
-  rf::Tool tool("rig-plan", "Order a capture to shorten the heads' travel; estimate the rig time, as given and ordered.");
+  rf::Tool tool("rig-plan",
+                "Order a capture to shorten the heads' travel; estimate the rig time, as given and ordered.");
   std::string set_path, rig_path = "rig.json", cal_path = "calibration.json", state_path, out = "-", missing;
   std::vector<double> exposures_ms{20, 80, 200, 1000};
   rf::CaptureTimes times;
@@ -21,10 +21,12 @@ int main(int argc, char** argv) {
   tool.app.add_option("--calibration", cal_path, "the calibration (rf/calibration/1)")->capture_default_str();
   tool.app.add_option("--state", state_path, "where the heads start (rf/rig-state/1; default: pan 0, tilt 0)");
   tool.app.add_option("--iteration", only, "only the directions this iteration inserted (a capture step's)");
-  tool.app.add_option("--missing", missing, "only the directions without an image <folder>/<id>.exr yet (a capture step's)");
+  tool.app.add_option("--missing", missing,
+                      "only the directions without an image <folder>/<id>.exr yet (a capture step's)");
   tool.app.add_flag("--by-iteration", by_iteration, "each iteration's directions in turn (a whole adaptive session)");
   tool.app.add_option("--exposures-ms", exposures_ms, "the bracket")->delimiter(',')->capture_default_str();
-  tool.app.add_option("--download-s", times.download_s, "per bracket: downloads and camera overhead")->capture_default_str();
+  tool.app.add_option("--download-s", times.download_s, "per bracket: downloads and camera overhead")
+      ->capture_default_str();
   tool.app.add_option("-o,--output", out, "plan (rf/plan/1), - for stdout")->capture_default_str();
   return tool.run(argc, argv, [&] {
     times.exposure_s = 0;

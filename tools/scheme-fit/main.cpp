@@ -3,31 +3,35 @@
 // error by a nested leave-one-out (each light's parameters chosen without it) beside the barycentric scheme's.
 #include <cmath>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
 #include "field/field.hpp"
 #include "light/rbf.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "refine/leave_one_out.hpp"
 
 int main(int argc, char** argv) {
-  rf::Tool tool("scheme-fit", "Fit an interpolating Gaussian RBF to a capture by leave-one-out; report its nested "
-                              "leave-one-out error beside barycentric interpolation's.");
+  rf::Tool tool("scheme-fit",
+                "Fit an interpolating Gaussian RBF to a capture by leave-one-out; report its nested "
+                "leave-one-out error beside barycentric interpolation's.");
   std::string tri_path, images = "images", out = "-";
   int box = 1, max_directions = 400;
   tool.app.add_option("TRI", tri_path, "triangulation of the field (rf/tri/1)")->required();
   tool.app.add_option("--images", images, "folder of the field's images, <id>.exr")->capture_default_str();
   tool.app.add_option("--box", box, "average k x k boxes first")->capture_default_str()->check(CLI::Range(1, 64));
-  tool.app.add_option("--max-directions", max_directions, "refuse larger fields (the nested leave-one-out grows as n^4)")
-      ->capture_default_str()->check(CLI::Range(3, 5000));
+  tool.app
+      .add_option("--max-directions", max_directions, "refuse larger fields (the nested leave-one-out grows as n^4)")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 5000));
   tool.app.add_option("-o,--output", out, "the fitted scheme (rf/scheme/1), - for stdout")->capture_default_str();
   return tool.run(argc, argv, [&] {
     const rf::Triangulation t = rf::read_tri(tri_path);
     const int n = static_cast<int>(t.ids.size());
     if (n > max_directions)
-      throw rf::Error(tri_path, "", std::to_string(n) + " directions: the RBF is for sparse captures (at most " +
-                                        std::to_string(max_directions) + ", --max-directions); keep barycentric interpolation");
+      throw rf::Error(tri_path, "",
+                      std::to_string(n) + " directions: the RBF is for sparse captures (at most " +
+                          std::to_string(max_directions) + ", --max-directions); keep barycentric interpolation");
     // the images' inner products, each image read once
     rf::Image like = rf::read_field_image(rf::image_path(images, t.ids[0]));
     like.rgb.clear();
@@ -59,11 +63,20 @@ int main(int argc, char** argv) {
     }
     rf::json ids = rf::json::array();
     for (int id : t.ids) ids.push_back(id);
-    rf::json doc{{"schema", rf::schema_id("scheme")}, {"scheme", "rbf"}, {"kernel", "gaussian"},
-                 {"width_rad", fit.best.width_rad}, {"ridge", fit.best.ridge}, {"degree", fit.best.degree}, {"triangulation", tri_path},
-                 {"images", images}, {"box", box}, {"ids", ids}, {"tried", fit.tried},
-                 {"loo", {{"barycentric", bary / energy}, {"rbf", fit.loo_relative}, {"rbf_nested", nested.sum() / energy}}},
-                 {"per_direction", per}};
+    rf::json doc{
+        {"schema", rf::schema_id("scheme")},
+        {"scheme", "rbf"},
+        {"kernel", "gaussian"},
+        {"width_rad", fit.best.width_rad},
+        {"ridge", fit.best.ridge},
+        {"degree", fit.best.degree},
+        {"triangulation", tri_path},
+        {"images", images},
+        {"box", box},
+        {"ids", ids},
+        {"tried", fit.tried},
+        {"loo", {{"barycentric", bary / energy}, {"rbf", fit.loo_relative}, {"rbf_nested", nested.sum() / energy}}},
+        {"per_direction", per}};
     doc["producer"] = rf::producer(tool.name(), tool.args(), {tri_path});
     rf::write_manifest(out, doc, "scheme");
   });

@@ -4,21 +4,22 @@
 #include <cstdio>
 #include <optional>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
-#include "cli/tool.hpp"
 #include "field/field.hpp"
+#include "image/exr.hpp"
 #include "light/interpolation.hpp"
 #include "light/rbf.hpp"
 #include "mesh/triangulation_io.hpp"
-#include "image/exr.hpp"
 #include "refine/evaluate.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
-  rf::Tool tool("sse-eval", "Squared error of a field against reference images (per direction and in total), or of "
-                            "a rendering against a reference rendering.");
+  rf::Tool tool("sse-eval",
+                "Squared error of a field against reference images (per direction and in total), or of "
+                "a rendering against a reference rendering.");
   std::string tri_path, images = "images", ref_set, ref_images, render, against, out = "-", scheme_s = "solid-angle";
   std::vector<int> roi_v;
   int box = 1;
@@ -26,22 +27,28 @@ int main(int argc, char** argv) {
   tool.app.add_option("TRI", tri_path, "triangulation of the field (rf/tri/1)");
   tool.app.add_option("--images", images, "folder of the field's images, <id>.exr")->capture_default_str();
   tool.app.add_option("--reference", ref_set, "reference directions (rf/set/1)");
-  tool.app.add_option("--reference-images", ref_images, "folder of the reference images (default: beside the set, images/)");
+  tool.app.add_option("--reference-images", ref_images,
+                      "folder of the reference images (default: beside the set, images/)");
   tool.app.add_option("--render", render, "compare this rendering ...");
   tool.app.add_option("--against", against, "... against this reference rendering");
   tool.app.add_option("--roi", roi_v, "X,Y,W,H region compared (default: all)")->delimiter(',')->expected(4);
   tool.app.add_option("--box", box, "average k x k boxes before comparing (the paper used 3 or 4)")
-      ->capture_default_str()->check(CLI::Range(1, 64));
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   tool.app.add_option("--scheme", scheme_s, "interpolation: solid-angle or planar")
-      ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
+      ->check(CLI::IsMember({"solid-angle", "planar"}))
+      ->capture_default_str();
   std::string rbf_path;
-  tool.app.add_option("--rbf", rbf_path, "predict with the RBF scheme-fit fitted to this field (rf/scheme/1) in place "
+  tool.app.add_option("--rbf", rbf_path,
+                      "predict with the RBF scheme-fit fitted to this field (rf/scheme/1) in place "
                       "of --scheme (not with --loo: scheme-fit reports the RBF's nested leave-one-out)");
   tool.app.add_option("-o,--output", out, "evaluation (rf/eval/1), - for stdout")->capture_default_str();
-  tool.app.add_flag("--any-kernel", any_kernel, "references may be taken with another kernel than the field (a "
-                                             "two-level field against a narrow reference)");
-  tool.app.add_flag("--loo", loo, "leave-one-out: each of the field's own images against its prediction from the "
-                                 "others (a capture with no held-out reference)");
+  tool.app.add_flag("--any-kernel", any_kernel,
+                    "references may be taken with another kernel than the field (a "
+                    "two-level field against a narrow reference)");
+  tool.app.add_flag("--loo", loo,
+                    "leave-one-out: each of the field's own images against its prediction from the "
+                    "others (a capture with no held-out reference)");
   tool.app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return tool.run(argc, argv, [&] {
     rf::Roi roi;
@@ -76,8 +83,9 @@ int main(int argc, char** argv) {
       ref_images = (slash == std::string::npos ? std::string(".") : ref_set.substr(0, slash)) + "/images";
     }
     if (loo && !rbf_path.empty())
-      throw rf::UsageError("--rbf", "not with --loo: scheme-fit reports the RBF's leave-one-out error, nested so that no "
-                                    "image takes part in choosing the parameters that predict it");
+      throw rf::UsageError("--rbf",
+                           "not with --loo: scheme-fit reports the RBF's leave-one-out error, nested so that no "
+                           "image takes part in choosing the parameters that predict it");
     const rf::Triangulation t = rf::read_tri(tri_path);
     const rf::Scheme scheme = rf::parse_scheme(scheme_s);
     std::optional<rf::RbfModel> rbf;
@@ -88,7 +96,8 @@ int main(int argc, char** argv) {
     }
     rf::DirectionSet refs;
     if (!loo) refs = rf::read_set(ref_set);
-    if (!loo && refs.ids.empty()) throw rf::Error(ref_set, "directions", "is empty: no reference to measure the field against");
+    if (!loo && refs.ids.empty())
+      throw rf::Error(ref_set, "directions", "is empty: no reference to measure the field against");
     // what is measured: each reference direction, or (--loo) each of the field's own
     const std::vector<int>& ids = loo ? t.ids : refs.ids;
     const std::vector<rf::Vec3>& dirs = loo ? t.dirs : refs.dirs;
@@ -104,7 +113,8 @@ int main(int argc, char** argv) {
     rf::json per = rf::json::array();
     double total = 0, ss = 0, mx = 0;
     for (size_t r = 0; r < n; ++r) {
-      per.push_back({{"id", ids[r]}, {"theta_rad", rf::theta_of(dirs[r])}, {"phi_rad", rf::phi_of(dirs[r])}, {"sse", errs[r]}});
+      per.push_back(
+          {{"id", ids[r]}, {"theta_rad", rf::theta_of(dirs[r])}, {"phi_rad", rf::phi_of(dirs[r])}, {"sse", errs[r]}});
       if (loo) per.back()["relative_sse"] = ref_ss[r] > 0 ? rf::json(errs[r] / ref_ss[r]) : rf::json(nullptr);
       total += errs[r], ss += ref_ss[r], mx = std::max(mx, errs[r]);
     }
@@ -130,8 +140,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "sse-eval: %s: a reference direction is one of the field's own: its error is not held out\n",
                    ref_set.c_str());
     finish(total, ss, static_cast<long>(fe.width) * fe.height);
-    doc["producer"] = rf::producer(tool.name(), tool.args(), rbf_path.empty() ? std::vector<std::string>{tri_path, ref_set}
-                                                                             : std::vector<std::string>{tri_path, ref_set, rbf_path});
+    doc["producer"] = rf::producer(tool.name(), tool.args(),
+                                   rbf_path.empty() ? std::vector<std::string>{tri_path, ref_set}
+                                                    : std::vector<std::string>{tri_path, ref_set, rbf_path});
     rf::write_manifest(out, doc, "eval");
   });
 }

@@ -1,7 +1,7 @@
 // triangulate: the hemispherical hull of a direction set and a guardian below the horizon (paper Appendix A).
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "sphere/direction_set.hpp"
 
@@ -11,8 +11,8 @@ int main(int argc, char** argv) {
   double min_sep_deg = 0.001;
   tool.app.add_option("SET", in, "set manifest (rf/set/1), - for stdin")->required();
   tool.app.add_option("-o,--output", out, "triangulation to write (rf/tri/1), - for stdout")->capture_default_str();
-  tool.app.add_option("--min-separation-deg", min_sep_deg,
-                      "reject directions closer than this as near-duplicates")->capture_default_str()
+  tool.app.add_option("--min-separation-deg", min_sep_deg, "reject directions closer than this as near-duplicates")
+      ->capture_default_str()
       ->check(rf::positive());
   return tool.run(argc, argv, [&] {
     const rf::DirectionSet set = rf::read_set(in);

@@ -5,19 +5,20 @@
 #include <filesystem>
 #include <utility>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
 #include "field/field.hpp"
+#include "light/kernel.hpp"
 #include "mesh/triangulation_io.hpp"
 #include "refine/two_level.hpp"
-#include "light/kernel.hpp"
 
 int main(int argc, char** argv) {
-  rf::Tool tool("two-level", "Two-level reflectance fields: choose the directions to record with the wide kernel, "
-                             "then combine the scaled wide images with the narrow field.");
+  rf::Tool tool("two-level",
+                "Two-level reflectance fields: choose the directions to record with the wide kernel, "
+                "then combine the scaled wide images with the narrow field.");
   std::string set_path, tri_path, out, rule = "paper", wide_path, narrow_images = "images", wide_images, out_dir,
-      scale_mode = "local", kernels = "narrow:4.286,wide";
+                                       scale_mode = "local", kernels = "narrow:4.286,wide";
   double threshold_deg = -1;
   auto* sel = tool.app.add_subcommand("select", "the directions to record with the wide kernel (rf/set/1)");
   auto* comb = tool.app.add_subcommand("combine", "scale the wide images and write the combined field");
@@ -27,20 +28,26 @@ int main(int argc, char** argv) {
     c->add_option("--tri", tri_path, "its triangulation (rf/tri/1)")->required();
     c->add_option("-o,--output", out, "manifest to write")->required();
   }
-  sel->add_option("--rule", rule, "paper: S_0 directions farther than the threshold from every neighbour; density: "
-                                  "any direction whose nearest neighbour is farther than the threshold")
-      ->check(CLI::IsMember({"paper", "density"}))->capture_default_str();
+  sel->add_option("--rule", rule,
+                  "paper: S_0 directions farther than the threshold from every neighbour; density: "
+                  "any direction whose nearest neighbour is farther than the threshold")
+      ->check(CLI::IsMember({"paper", "density"}))
+      ->capture_default_str();
   sel->add_option("--threshold-deg", threshold_deg, "paper: the isolation threshold (default 9)")
       ->check(CLI::Range(0.0, 180.0));
-  sel->add_option("--kernels", kernels, "density: kernels narrow to wide with the largest local spacing each may "
-                                        "sample, in degrees (the kernels' d50%)")->capture_default_str();
+  sel->add_option("--kernels", kernels,
+                  "density: kernels narrow to wide with the largest local spacing each may "
+                  "sample, in degrees (the kernels' d50%)")
+      ->capture_default_str();
   comb->add_option("--wide", wide_path, "the directions recorded with another kernel (from select)")->required();
   comb->add_option("--narrow-images", narrow_images, "folder of the narrow images")->capture_default_str();
   comb->add_option("--wide-images", wide_images, "folder of their images")->required();
   comb->add_option("--out-dir", out_dir, "folder for the combined field's images")->required();
-  comb->add_option("--scale", scale_mode, "local: each wide image to its own neighbourhood (the paper's); global: one "
-                                          "factor for all (the kernels' brightness ratio); none: as captured")
-      ->check(CLI::IsMember({"local", "global", "none"}))->capture_default_str();
+  comb->add_option("--scale", scale_mode,
+                   "local: each wide image to its own neighbourhood (the paper's); global: one "
+                   "factor for all (the kernels' brightness ratio); none: as captured")
+      ->check(CLI::IsMember({"local", "global", "none"}))
+      ->capture_default_str();
   return tool.run(argc, argv, [&] {
     const rf::DirectionSet set = rf::read_set(set_path);
     const rf::Triangulation tri = rf::read_tri(tri_path);
@@ -69,7 +76,7 @@ int main(int argc, char** argv) {
     }
     const rf::DirectionSet wide = rf::read_set(wide_path);
     std::vector<char> is_wide(set.ids.size(), 0);
-      std::vector<std::string> other_kernel(set.ids.size());
+    std::vector<std::string> other_kernel(set.ids.size());
     for (size_t w = 0; w < wide.ids.size(); ++w) {
       auto it = std::find(set.ids.begin(), set.ids.end(), wide.ids[w]);
       if (it == set.ids.end())
@@ -77,9 +84,12 @@ int main(int argc, char** argv) {
       is_wide[it - set.ids.begin()] = 1;
       other_kernel[it - set.ids.begin()] = wide.kernels[w].empty() ? "wide" : wide.kernels[w];
     }
-    for (const auto& [name, dir] : {std::pair<std::string, std::string>{"narrow", narrow_images}, {"wide", wide_images}})
+    for (const auto& [name, dir] :
+         {std::pair<std::string, std::string>{"narrow", narrow_images}, {"wide", wide_images}})
       if (std::filesystem::weakly_canonical(out_dir) == std::filesystem::weakly_canonical(dir))
-        throw rf::UsageError("--out-dir", "is the " + name + " images' folder; the combined images would overwrite the field they are made from");
+        throw rf::UsageError(
+            "--out-dir",
+            "is the " + name + " images' folder; the combined images would overwrite the field they are made from");
     // Narrow pixel sums of every direction (for the scale of the wide images), then the combined images.
     std::vector<std::array<double, 3>> sums(set.ids.size());
     std::vector<rf::Image> narrow(set.ids.size());
@@ -115,8 +125,10 @@ int main(int argc, char** argv) {
       rf::write_exr(rf::image_path(out_dir, set.ids[i]), img, rf::PixelFormat::float32);
     }
     rf::json doc = rf::set_to_json(combined);
-    doc["two_level"] = {{"wide", wide.ids.size()}, {"narrow", set.ids.size() - wide.ids.size()},
-                        {"images", out_dir}, {"scales", scales}};
+    doc["two_level"] = {{"wide", wide.ids.size()},
+                        {"narrow", set.ids.size() - wide.ids.size()},
+                        {"images", out_dir},
+                        {"scales", scales}};
     doc["producer"] = rf::producer(tool.name(), tool.args(), {set_path, tri_path, wide_path});
     rf::write_manifest(out, doc, "set");
   });

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
 #include "field/field.hpp"
 #include "mesh/triangulation_io.hpp"
 
@@ -35,9 +35,11 @@ int main(int argc, char** argv) {
       ->required();
   tool.app.add_option("--map", maps, "an environment map (latlong OpenEXR), down-sampled for the page");
   tool.app.add_option("--max-size", max_size, "images are box-filtered to at most this many pixels across")
-      ->check(CLI::Range(1, 4096))->capture_default_str();
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
   tool.app.add_option("--map-width", map_width, "maps are box-filtered to about this width")
-      ->check(CLI::Range(8, 4096))->capture_default_str();
+      ->check(CLI::Range(8, 4096))
+      ->capture_default_str();
   tool.app.add_option("--out-dir", out_dir, "folder to write (the page, view.json, data/)")->required();
   return tool.run(argc, argv, [&] {
     rf::json doc{{"schema", "rf/view/1"}, {"fields", rf::json::array()}, {"maps", rf::json::array()}};
@@ -48,10 +50,12 @@ int main(int argc, char** argv) {
     if (ec) throw rf::Error(out_dir, "", "cannot create the folder: " + ec.message());
     for (const std::string& spec : fields) {
       const auto eq = spec.find('=');
-      if (eq == std::string::npos || eq == 0) throw rf::UsageError("--field", "\"" + spec + "\" is not NAME=TRI[:IMAGES]");
+      if (eq == std::string::npos || eq == 0)
+        throw rf::UsageError("--field", "\"" + spec + "\" is not NAME=TRI[:IMAGES]");
       const std::string name = spec.substr(0, eq), rest = spec.substr(eq + 1);
       const auto colon = rest.find(':');
-      const std::string tri_path = rest.substr(0, colon), images = colon == std::string::npos ? "images" : rest.substr(colon + 1);
+      const std::string tri_path = rest.substr(0, colon),
+                        images = colon == std::string::npos ? "images" : rest.substr(colon + 1);
       const rf::Triangulation t = rf::read_tri(tri_path);
       inputs.push_back(tri_path);
       std::vector<float> data;
@@ -64,9 +68,10 @@ int main(int argc, char** argv) {
         const rf::Image small = f > 1 ? rf::crop_and_box(img, {}, f, path) : img;
         if (width == 0) width = small.width, height = small.height;
         if (small.width != width || small.height != height)
-          throw rf::Error(path, "", "down-sampled to " + std::to_string(small.width) + "x" + std::to_string(small.height) +
-                                        ", but the first field's images are " + std::to_string(width) + "x" +
-                                        std::to_string(height) + ": export fields of one camera together");
+          throw rf::Error(path, "",
+                          "down-sampled to " + std::to_string(small.width) + "x" + std::to_string(small.height) +
+                              ", but the first field's images are " + std::to_string(width) + "x" +
+                              std::to_string(height) + ": export fields of one camera together");
         data.insert(data.end(), small.rgb.begin(), small.rgb.end());
       }
       rf::json verts = rf::json::array(), tris = rf::json::array();
@@ -74,8 +79,12 @@ int main(int argc, char** argv) {
       for (const auto& tr : t.tris) tris.push_back({tr[0], tr[1], tr[2]});
       const std::string file = "data/field-" + std::to_string(doc["fields"].size()) + ".f32";
       write_floats(out_dir + "/" + file, data);
-      doc["fields"].push_back({{"name", name}, {"ids", t.ids}, {"dirs", verts}, {"triangles", tris},
-                               {"boundary", t.boundary}, {"data", file}});
+      doc["fields"].push_back({{"name", name},
+                               {"ids", t.ids},
+                               {"dirs", verts},
+                               {"triangles", tris},
+                               {"boundary", t.boundary},
+                               {"data", file}});
     }
     doc["width"] = width, doc["height"] = height;
     for (const std::string& m : maps) {
@@ -86,11 +95,14 @@ int main(int argc, char** argv) {
       rf::Image small = f > 1 ? rf::crop_and_box(map, {}, f, m) : map;
       small.attrs.clear();
       std::string name = m.substr(m.find_last_of('/') + 1);
-      name = name.substr(0, name.find_last_of('.'));
+      if (const auto dot = name.find_last_of('.'); dot != std::string::npos) name.resize(dot);
       const std::string file = "data/map-" + std::to_string(doc["maps"].size());
       write_floats(out_dir + "/" + file + ".f32", small.rgb);
       rf::write_exr(out_dir + "/" + file + ".exr", small, rf::PixelFormat::float32);  // what the page relights with
-      doc["maps"].push_back({{"name", name}, {"width", small.width}, {"height", small.height}, {"data", file + ".f32"},
+      doc["maps"].push_back({{"name", name},
+                             {"width", small.width},
+                             {"height", small.height},
+                             {"data", file + ".f32"},
                              {"exr", file + ".exr"}});
       inputs.push_back(m);
     }

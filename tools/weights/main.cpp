@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <optional>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/manifest.hpp"
-#include "cli/tool.hpp"
 #include "image/exr.hpp"
 #include "light/rbf.hpp"
 #include "light/target.hpp"
@@ -19,8 +19,9 @@ rf::json rgb(const rf::Rgb& v) { return rf::json::array({v[0], v[1], v[2]}); }
 }  // namespace
 
 int main(int argc, char** argv) {
-  rf::Tool tool("weights", "Relighting weights k_i = integral of L lambda_i (Eq. 4) for an environment map or "
-                           "directional lights; or lambda at query directions (Eq. 11-13).");
+  rf::Tool tool("weights",
+                "Relighting weights k_i = integral of L lambda_i (Eq. 4) for an environment map or "
+                "directional lights; or lambda at query directions (Eq. 11-13).");
   std::string tri_path, map_path, lights_path, at_path, out = "-", scheme_s = "solid-angle", proj_s = "latlong";
   std::vector<double> at_deg, centre;
   double rotate_deg = 0, scale = 1, radius = -1;
@@ -28,24 +29,32 @@ int main(int argc, char** argv) {
   auto* g_map = tool.app.add_option("--map", map_path, "environment map (OpenEXR)");
   auto* g_lights = tool.app.add_option("--lights", lights_path, "directional lights (rf/lights/1)");
   auto* g_at = tool.app.add_option("--at", at_path, "query directions (rf/set/1): write lambda (rf/lambda/1)");
-  auto* g_atd = tool.app.add_option("--at-deg", at_deg, "one query direction THETA,PHI in degrees")->delimiter(',')
-                    ->expected(2);
+  auto* g_atd =
+      tool.app.add_option("--at-deg", at_deg, "one query direction THETA,PHI in degrees")->delimiter(',')->expected(2);
   tool.app.add_option("--projection", proj_s, "map projection: latlong, angular (light probe), fisheye")
-      ->check(CLI::IsMember({"latlong", "angular", "fisheye"}))->capture_default_str();
+      ->check(CLI::IsMember({"latlong", "angular", "fisheye"}))
+      ->capture_default_str();
   tool.app.add_option("--rotate-deg", rotate_deg, "turn the light about the vertical axis")->capture_default_str();
   tool.app.add_option("--scale", scale, "intensity scale")->capture_default_str();
   tool.app.add_option("--fisheye-centre", centre, "fisheye: centre X,Y in pixels (default: image centre)")
-      ->delimiter(',')->expected(2);
-  tool.app.add_option("--fisheye-radius", radius, "fisheye: pixels from the centre to 90 degrees (default: half "
-                                                  "the shorter side)")->check(rf::positive());
+      ->delimiter(',')
+      ->expected(2);
+  tool.app
+      .add_option("--fisheye-radius", radius,
+                  "fisheye: pixels from the centre to 90 degrees (default: half "
+                  "the shorter side)")
+      ->check(rf::positive());
   tool.app.add_option("--scheme", scheme_s, "solid-angle (the paper's Eq. 11) or planar (exactly continuous)")
-      ->check(CLI::IsMember({"solid-angle", "planar"}))->capture_default_str();
+      ->check(CLI::IsMember({"solid-angle", "planar"}))
+      ->capture_default_str();
   std::string rbf_path;
-  tool.app.add_option("--rbf", rbf_path, "interpolate with the RBF scheme-fit fitted to this field (rf/scheme/1) in "
+  tool.app.add_option("--rbf", rbf_path,
+                      "interpolate with the RBF scheme-fit fitted to this field (rf/scheme/1) in "
                       "place of --scheme");
   tool.app.add_option("-o,--output", out, "manifest to write, - for stdout")->capture_default_str();
   bool quiet = false;
-  tool.app.add_flag("-q,--quiet", quiet, "no note on the light from below the horizon (it is in the manifest's totals)");
+  tool.app.add_flag("-q,--quiet", quiet,
+                    "no note on the light from below the horizon (it is in the manifest's totals)");
   g_map->excludes(g_lights)->excludes(g_at)->excludes(g_atd);
   g_lights->excludes(g_at)->excludes(g_atd);
   g_at->excludes(g_atd);
@@ -96,14 +105,14 @@ int main(int argc, char** argv) {
       lw = rf::with_file(map_path, [&] {
         return rbf ? rf::rbf_weights_for_map(*rbf, map, how) : rf::weights_for_map(loc, scheme, map, how);
       });
-      doc["light"] = {{"kind", "map"},        {"file", map_path},     {"projection", proj_s},
-                      {"rotate_rad", how.rotate_rad}, {"scale", scale}, {"width", map.width},
-                      {"height", map.height}};
+      doc["light"] = {{"kind", "map"},  {"file", map_path},   {"projection", proj_s}, {"rotate_rad", how.rotate_rad},
+                      {"scale", scale}, {"width", map.width}, {"height", map.height}};
       light_file = map_path;
     } else {
       const std::vector<rf::DirectionalLight> lights = rf::read_lights(lights_path, rotate_deg * M_PI / 180, scale);
       lw = rbf ? rf::rbf_weights_for_lights(*rbf, lights) : rf::weights_for_lights(loc, scheme, lights);
-      doc["light"] = {{"kind", "lights"}, {"file", lights_path}, {"rotate_rad", rotate_deg * M_PI / 180}, {"scale", scale}};
+      doc["light"] = {
+          {"kind", "lights"}, {"file", lights_path}, {"rotate_rad", rotate_deg * M_PI / 180}, {"scale", scale}};
       light_file = lights_path;
     }
     inputs.push_back(light_file);
@@ -121,8 +130,11 @@ int main(int argc, char** argv) {
     doc["triangulation"] = tri_path;
     doc["scheme"] = scheme_s;
     doc["weights"] = ws;
-    doc["totals"] = {{"upper", rgb(lw.upper)}, {"sum_k", rgb(sum)}, {"dropped", rgb(lw.dropped)},
-                     {"dropped_fraction", rgb(frac)}, {"solid_angle_upper_sr", lw.solid_angle_upper},
+    doc["totals"] = {{"upper", rgb(lw.upper)},
+                     {"sum_k", rgb(sum)},
+                     {"dropped", rgb(lw.dropped)},
+                     {"dropped_fraction", rgb(frac)},
+                     {"solid_angle_upper_sr", lw.solid_angle_upper},
                      {"samples", lw.texels}};
     doc["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     rf::write_manifest(out, doc, "weights");
