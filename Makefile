@@ -147,15 +147,18 @@ bench: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory bench-run
 
+# every table also into build/bench/results.txt (docs/results.md holds the run quoted there)
+RESULTS := build/bench/results.txt
 bench-run: all build/bench-geometry build/bench-exr-read build/png-diff build/bench-hdr build/exr-rel
-	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
-	tests/bench/bench-field.sh
-	tests/bench/bench-adaptive.sh
-	tests/bench/bench-viewer.sh
-	tests/bench/bench-hdr.sh
-	tests/bench/bench-rig.sh
-	tests/bench/bench-loo.sh
-	tests/bench/bench-replay.sh
+	@mkdir -p build/bench && echo "# make bench, $$(date -u +%FT%TZ), rf $$(cat build/version), $$(nproc) cores" > $(RESULTS)
+	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE) | tee -a $(RESULTS)
+	tests/bench/bench-field.sh | tee -a $(RESULTS)
+	tests/bench/bench-adaptive.sh | tee -a $(RESULTS)
+	tests/bench/bench-viewer.sh | tee -a $(RESULTS)
+	tests/bench/bench-hdr.sh | tee -a $(RESULTS)
+	tests/bench/bench-rig.sh | tee -a $(RESULTS)
+	tests/bench/bench-loo.sh | tee -a $(RESULTS)
+	tests/bench/bench-replay.sh | tee -a $(RESULTS)
 
 # the parts alone
 bench-geometry: deps
