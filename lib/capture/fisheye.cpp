@@ -63,7 +63,7 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
   if (ec) throw Error(req.out_dir, "", "cannot create the folder: " + ec.message());
   DmxLink link(target, static_cast<uint8_t>(state.sequence), req.keep_alive_s);
   bool first = true;
-  int side = 0;  // the photographs' size: all alike
+  int side = bracketed ? 0 : req.size;  // the photographs' size, all alike: a bracket camera's first sets it
   json list = json::array();
   for (size_t h = 0; h < rig.heads.size(); ++h)
     for (double p = req.pan_from_deg; p <= req.pan_to_deg + 1e-9; p += req.step_deg)
@@ -77,8 +77,7 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
         double settle = aim_head_at(rig, aimed, static_cast<int>(h), p, t, "narrow");
         list.push_back(
             {{"head", h}, {"pan_deg", aimed.heads[h].pan_deg}, {"tilt_deg", aimed.heads[h].tilt_deg}, {"file", file}});
-        const int want = sim || !bracketed ? req.size : side;  // a real camera gives its own size, the first sets it
-        if (merge && keep_existing_image(tool, file, want, want)) {
+        if (merge && keep_existing_image(tool, file, side, side)) {
           if (!side) side = exr_size(file).first;
           continue;
         }
@@ -155,8 +154,6 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
                             std::to_string(side) + ": the camera changed its size mid-calibration");
           side = img.width;
           write_exr(file, img, PixelFormat::half);
-        } else if (!side && merge) {
-          side = req.size;
         }
       }
   if (!merge) return;  // brackets only: the response is recovered from them first
