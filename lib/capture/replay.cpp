@@ -207,6 +207,24 @@ int nearest(const DenseSource& s, const Vec3& d) {
   return best;
 }
 
+Image replayed_image(const DenseSource& s, int index, int id, const Vec3& requested, const Image& first) {
+  Image img = read_source_image(s, index);
+  if (img.width != first.width || img.height != first.height)
+    throw Error(s.files[index], "",
+                "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
+                    s.files[0] + ") " + std::to_string(first.width) + "x" + std::to_string(first.height) +
+                    ": a capture's images must all be one size");
+  img.attrs["id"] = std::to_string(id);
+  img.attrs["kernel"] = s.kernel;
+  img.attrs["theta_rad"] = attr_number(theta_of(s.dirs[index]));
+  img.attrs["phi_rad"] = attr_number(phi_of(s.dirs[index]));
+  img.attrs["requested_theta_rad"] = attr_number(theta_of(requested));
+  img.attrs["requested_phi_rad"] = attr_number(phi_of(requested));
+  img.attrs["source_id"] = std::to_string(s.ids[index]);
+  img.attrs["convention"] = s.convention;
+  return img;
+}
+
 int source_index(const DenseSource& s, int id) {
   for (size_t i = 0; i < s.ids.size(); ++i)
     if (s.ids[i] == id) return static_cast<int>(i);

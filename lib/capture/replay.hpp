@@ -77,5 +77,8 @@ Snapped snap_set(const DenseSource& s, const DirectionSet& request, const std::v
 // The recorded image: OpenEXR as it is; 16-bit PNG and TIFF linear (0-65535 for 0-1); 8-bit JPEG and PNG decoded
 // to linear through the sRGB curve.
 Image read_source_image(const DenseSource& s, int index);
+// Source image `index` as the image of direction `id`, which asked for `requested`: its attributes say the
+// direction lit, the request, the source entry and the convention. Another size than `first` is an error.
+Image replayed_image(const DenseSource& s, int index, int id, const Vec3& requested, const Image& first);
 
 }  // namespace rf

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 #include <set>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 #include "core/threads.hpp"
 #include "field/analysis_cache.hpp"
 #include "image/exr.hpp"
@@ -106,6 +108,11 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   }
   r.pairs_computed = static_cast<long>(missing.size());
   // 2. Read only the images the missing pairs involve (a few per new direction), in parallel.
+  if (!missing.empty() && !opt.analysis_cache.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.analysis_cache, ec);
+    if (ec) throw Error(opt.analysis_cache, "", "cannot create the analysis cache folder: " + ec.message());
+  }
   if (!missing.empty()) {
     std::set<int> ids;
     for (const auto& [a, b] : missing) ids.insert(a), ids.insert(b);
@@ -315,15 +322,27 @@ DirectionSet read_pool(const std::string& path) {
   return pool;
 }
 
-json stopped_errors_to_json(const json& stopped) {
-  return json{{"schema", schema_id("errors")},
+std::vector<std::pair<std::string, std::string>> stopped_outputs(const json& set_doc, const RefineFiles& f,
+                                                                 const json& producer) {
+  json errors{{"schema", schema_id("errors")},
               {"directions", json::array()},
               {"triangles", json::array()},
               {"inserted", json::array()},
               {"skipped", json::array()},
               {"total_error", 0},
               {"total_norm2", 0},
-              {"stop", stopped}};
+              {"stop", set_doc["stopped"]},
+              {"set", f.set},
+              {"triangulation", f.tri},
+              {"iteration", set_doc.value("iteration", 0)}};
+  json next = set_doc;
+  next["iteration"] = set_doc.value("iteration", 0) + 1;
+  next["producer"] = producer;
+  std::vector<std::pair<std::string, std::string>> files{{f.errors, manifest_text(f.errors, errors, "errors")}};
+  if (!f.inner.empty() && !f.cache.empty() && file_exists(f.cache))
+    files.emplace_back(f.inner, manifest_text(f.inner, read_manifest(f.cache, "inner"), "inner"));
+  files.emplace_back(f.next, manifest_text(f.next, next, "set"));
+  return files;
 }
 
 json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure) {

@@ -91,7 +91,15 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
 DirectionSet read_pool(const std::string& path);
 
 json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure);
-// The same for a session that has ended (its set says "stopped"): nothing analysed, the reason carried on.
-json stopped_errors_to_json(const json& stopped);
+// refine-next's files: the set and its triangulation read, the previous inner products (may be missing), and the
+// errors, inner products ("": none) and next set written.
+struct RefineFiles {
+  std::string set, tri, cache, errors, inner, next;
+};
+// Its outputs for a session that has ended (its set says "stopped"), in the order write_all renames them: errors
+// with the reason and nothing analysed, the previous inner products passed on (the same set, so the same products:
+// every iteration has its side outputs), and the same set again as the next iteration's.
+std::vector<std::pair<std::string, std::string>> stopped_outputs(const json& set_doc, const RefineFiles& f,
+                                                                 const json& producer);
 
 }  // namespace rf

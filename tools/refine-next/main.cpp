@@ -1,6 +1,5 @@
 // refine-next: analyse S_j and its images, and choose S_j+1 (paper section 8.2).
 #include <cmath>
-#include <filesystem>
 
 #include "cli/tool.hpp"
 #include "core/error.hpp"
@@ -83,31 +82,14 @@ int main(int argc, char** argv) {
     rf::json set_doc;
     const rf::DirectionSet set = rf::read_set(set_path, &set_doc);
     std::vector<std::string> inputs{set_path, tri_path};
-    if (set_doc.contains("stopped")) {  // the session has ended: the set carries on unchanged
-      rf::json next = set_doc;
-      next["iteration"] = set.iteration + 1;
-      next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
-      rf::json errors = rf::stopped_errors_to_json(set_doc["stopped"]);
-      errors["set"] = set_path, errors["triangulation"] = tri_path, errors["iteration"] = set.iteration;
-      std::vector<std::pair<std::string, std::string>> files{
-          {errors_path, rf::manifest_text(errors_path, errors, "errors")}};
-      // the same set, so the same inner products: passed on, so that every iteration has its side outputs
-      if (!inner_out.empty() && !cache_path.empty() && rf::file_exists(cache_path))
-        files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::read_manifest(cache_path, "inner"), "inner"));
-      files.emplace_back(out, rf::manifest_text(out, next, "set"));
-      rf::write_all(files);
-      return;
-    }
+    if (set_doc.contains("stopped"))  // the session has ended: the set carries on unchanged
+      return rf::write_all(rf::stopped_outputs(set_doc, {set_path, tri_path, cache_path, errors_path, inner_out, out},
+                                               rf::producer(tool.name(), tool.args(), inputs)));
     const rf::Triangulation tri = rf::read_tri(tri_path);
     if (!pool_path.empty()) {
       opt.from_pool = true;
       opt.pool = rf::read_pool(pool_path);
       inputs.push_back(pool_path);
-    }
-    if (!opt.analysis_cache.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(opt.analysis_cache, ec);
-      if (ec) throw rf::Error(opt.analysis_cache, "", "cannot create the analysis cache folder: " + ec.message());
     }
     if (!light_path.empty()) {
       if (opt.measure != rf::ErrorMeasure::loo_area2)

@@ -107,21 +107,8 @@ int main(int argc, char** argv) {
       if (off > 1e-6) ++moved, worst = std::max(worst, off);
       const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
       if (!rf::keep_existing_image(tool.name(), path, first.width, first.height)) {
-        rf::Image img = rf::read_source_image(src, k);
-        if (img.width != first.width || img.height != first.height)
-          throw rf::Error(src.files[k], "",
-                          "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
-                              src.files[0] + ") " + std::to_string(first.width) + "x" + std::to_string(first.height) +
-                              ": a capture's images must all be one size");
+        const rf::Image img = rf::replayed_image(src, k, set.ids[i], set.dirs[i], first);
         width = img.width, height = img.height;
-        img.attrs["id"] = std::to_string(set.ids[i]);
-        img.attrs["kernel"] = src.kernel;
-        img.attrs["theta_rad"] = rf::attr_number(rf::theta_of(src.dirs[k]));
-        img.attrs["phi_rad"] = rf::attr_number(rf::phi_of(src.dirs[k]));
-        img.attrs["requested_theta_rad"] = rf::attr_number(rf::theta_of(set.dirs[i]));
-        img.attrs["requested_phi_rad"] = rf::attr_number(rf::phi_of(set.dirs[i]));
-        img.attrs["source_id"] = std::to_string(src.ids[k]);
-        img.attrs["convention"] = src.convention;
         rf::write_exr(path, img, rf::PixelFormat::float32);
       }
       imgs.push_back({{"id", set.ids[i]},
