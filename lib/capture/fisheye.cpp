@@ -36,12 +36,6 @@ Image centre_square(const Image& img) {
   return out;
 }
 
-std::string to_str(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6f", v);
-  return b;
-}
-
 }  // namespace
 
 void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std::vector<std::string>& args) {
@@ -81,7 +75,8 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
           if (!side) side = exr_size(file).first;
           continue;
         }
-        const std::string what = "for " + rig.heads[h].name + " at pan " + to_str(p) + ", tilt " + to_str(t);
+        const std::string what =
+            "for " + rig.heads[h].name + " at pan " + std::to_string(p) + ", tilt " + std::to_string(t);
         if (!bracketed || !bracket_complete(bracket_path)) {
           state = aimed;
           link.send(state.universe);
@@ -90,10 +85,11 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
           if (first && link.may_have_lapsed()) settle = std::max(settle, worst_travel_s(rig));
           first = false;
           if (target.kind != DmxTarget::sim) std::this_thread::sleep_for(std::chrono::duration<double>(settle));
-          const std::vector<std::pair<std::string, std::string>> env{{"RF_HEAD", rig.heads[h].name},
-                                                                     {"RF_PAN_DEG", to_str(state.heads[h].pan_deg)},
-                                                                     {"RF_TILT_DEG", to_str(state.heads[h].tilt_deg)},
-                                                                     {"RF_SIZE", std::to_string(req.size)}};
+          const std::vector<std::pair<std::string, std::string>> env{
+              {"RF_HEAD", rig.heads[h].name},
+              {"RF_PAN_DEG", std::to_string(state.heads[h].pan_deg)},
+              {"RF_TILT_DEG", std::to_string(state.heads[h].tilt_deg)},
+              {"RF_SIZE", std::to_string(req.size)}};
           if (sim) {
             write_exr(file, fisheye_as_left(req.rig, req.state, req.size), PixelFormat::half);
           } else if (!bracketed) {
@@ -120,10 +116,10 @@ void shoot_fisheye(const FisheyeRequest& req, const std::string& tool, const std
                     const int n = r.first_frame + static_cast<int>(k);
                     const std::string frame = dir + "/frame-" + std::to_string(n) + ".png";
                     auto e = env;
-                    e.push_back({"RF_EXPOSURE_S", to_str(r.exposures_s[k])}),
+                    e.push_back({"RF_EXPOSURE_S", attr_number(r.exposures_s[k])}),
                         e.push_back({"RF_FRAME", std::to_string(n)});
                     run_exec_camera(req.camera.substr(5), e, frame,
-                                    what + ", the frame of " + to_str(r.exposures_s[k]) + " s");
+                                    what + ", the frame of " + attr_number(r.exposures_s[k]) + " s");
                     s.frames.push_back({frame, r.exposures_s[k], exposure_label(r.exposures_s[k])});
                   }
                   return s;

@@ -11,6 +11,7 @@
 #include "core/files.hpp"
 #include "device/rig_setup.hpp"
 #include "hdr/bracket.hpp"
+#include "image/exr.hpp"
 #include "light/kernel.hpp"
 #include "sim/scene.hpp"
 #include "sim/stage.hpp"
@@ -41,16 +42,11 @@ Shot shoot_exec(const std::string& cmd, const ShotRequest& req) {  // a PNG per 
   for (size_t k = 0; k < req.exposures_s.size(); ++k) {
     const std::string f = frame_path(req, k);
     const std::string tmp = f + ".exec.png";
-    auto num = [](double v) {
-      char b[40];
-      std::snprintf(b, sizeof b, "%.17g", v);
-      return std::string(b);
-    };
     run_exec_camera(cmd,
-                    {{"RF_THETA_RAD", num(theta_of(req.dir))},
-                     {"RF_PHI_RAD", num(phi_of(req.dir))},
+                    {{"RF_THETA_RAD", attr_number(theta_of(req.dir))},
+                     {"RF_PHI_RAD", attr_number(phi_of(req.dir))},
                      {"RF_KERNEL", req.kernel},
-                     {"RF_EXPOSURE_S", num(req.exposures_s[k])},
+                     {"RF_EXPOSURE_S", attr_number(req.exposures_s[k])},
                      {"RF_ID", std::to_string(req.id)},
                      {"RF_FRAME", std::to_string(req.first_frame + k)}},
                     tmp, "for the frame of " + exposure_label(req.exposures_s[k]) + " s");
