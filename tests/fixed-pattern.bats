@@ -37,6 +37,20 @@ load helpers
   [ "$n" -gt 35 ] && [ "$n" -lt 65 ]  # about half of the charges are above the horizon
 }
 
+@test "fixed-pattern: spiral mode, N at once for dense references: even, above the horizon, stats true" {
+  fixed-pattern -n 2000 --mode spiral -o set.json
+  [ "$(jq '.directions | length' set.json)" -eq 2000 ]
+  jq -e 'all(.directions[]; .theta_rad < 1.5707963267948966) and (.pattern | has("charges") | not)' set.json
+  triangulate set.json -o tri.json
+  close "$(jq .stats.min_edge_rad tri.json)" "$(jq .pattern.min_nn_rad set.json)" 1e-12
+  # equal-area rings: the mean nearest neighbour within 10% of the Thomson pattern's for the same N (measured: 6% closer)
+  fixed-pattern -n 2000 --max-iterations 300 -o thomson.json
+  jq -en --argjson s "$(jq .pattern.mean_nn_rad set.json)" --argjson t "$(jq .pattern.mean_nn_rad thomson.json)" \
+    '$s / $t > 0.9 and $s / $t < 1.05'
+  # and no two directions much closer than the Thomson pattern's closest pair (the spiral has no clumps)
+  jq -en --argjson s "$(jq .pattern.min_nn_rad set.json)" --argjson t "$(jq .pattern.min_nn_rad thomson.json)" '$s / $t > 0.8'
+}
+
 @test "fixed-pattern: byte-identical for a seed, with one thread or two" {
   RF_THREADS=1 fixed-pattern -n 300 --seed 5 > a.json
   RF_THREADS=2 fixed-pattern -n 300 --seed 5 > b.json

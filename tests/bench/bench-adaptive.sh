@@ -8,7 +8,9 @@
 # 3 real environment maps x 8 rotations against a field of ENV_REF_N directions relit in the same light (environment
 # light: geometric and arithmetic mean of the 24 relative SSEs). That reference must be far denser than the fields:
 # the 2000-direction field relit in studio.exr is itself 7.6e-4 off the 8000-direction one (the bottle), about the
-# error of a fixed 1024 field. The references share no direction with any field (the closest pair is printed). Then refine-next + triangulate per new image at the paper's resolution, 453x224.
+# error of a fixed 1024 field. The references share no direction with any field (the closest pair is printed). Beside
+# the relative SSE (the paper's measure, ruled by the worst directions) the median reference direction's error: what a
+# typical light direction sees. Then refine-next + triangulate per new image at the paper's resolution, 453x224.
 # Tables on stdout, CSV in build/bench/.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -27,23 +29,28 @@ ENVMAPS=$ROOT/tests/data/envmaps
 mkdir -p "$OUT" "$W"
 . "$ROOT/tests/bench/relit-truth.sh"
 CSV=$OUT/adaptive.csv
-echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean" > "$CSV"
+echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean,point_median" > "$CSV"
 
-# point: relative SSE against the references; env: "geometric arithmetic" means over the 24 lights
-evaluate() {  # scene tri images -> "point env_geo env_mean"
-  local R=$W/ref-$1-$RES T=$2 I=$3 X
-  X=$(mktemp -d "$W/eval.XXXXXX")
-  local p es="" e
-  e=$("$B/sse-eval" "$T" --images "$I" --reference "$R/set.json" --reference-images "$R/images" -q)
-  p=$(jq .relative_sse <<<"$e")
+# point: relative SSE against the references; env: "geometric arithmetic" means over the 24 lights; median: the
+# median reference direction's SSE on the same scale as the relative SSE (relative SSE x median / mean of the
+# per-direction SSEs): the error of a typical light direction, where the relative SSE is ruled by the worst ones
+point_errors() {  # scene tri images -> "relative median"
+  local R=$W/ref-$1-$RES e
+  e=$("$B/sse-eval" "$2" --images "$3" --reference "$R/set.json" --reference-images "$R/images" -q)
   jq .closest_reference_deg <<<"$e" >> "$W/closest.txt"
+  jq -r '.relative_sse as $r | [.per_direction[].sse] | sort as $s | "\($r) \($r * $s[length / 2 | floor] / (add / length))"' <<<"$e"
+}
+evaluate() {  # scene tri images -> "point env_geo env_mean median"
+  local R=$W/ref-$1-$RES T=$2 I=$3 X p med es="" e
+  X=$(mktemp -d "$W/eval.XXXXXX")
+  read -r p med <<<"$(point_errors "$1" "$T" "$I")"
   for m in $MAPS; do for r in $ROTS; do
     "$B/weights" "$T" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$X/w.json"
     "$B/relight" "$X/w.json" --images "$I" -q -o "$X/r.exr"
     es="$es $("$B/sse-eval" --render "$X/r.exr" --against "$R/env/env-$m-$r.exr" | jq .relative_sse)"
   done; done
   rm -rf "$X"
-  echo "$p $(tr ' ' '\n' <<<"$es" | awk 'NF { l += log($1); s += $1; n++ } END { printf "%.6g %.6g", exp(l / n), s / n }')"
+  echo "$p $(tr ' ' '\n' <<<"$es" | awk 'NF { l += log($1); s += $1; n++ } END { printf "%.6g %.6g", exp(l / n), s / n }') $med"
 }
 stats() {  # values on stdin -> "mean min max"
   awk '{ s += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%.4g %.4g %.4g", s / NR, lo, hi }'
@@ -83,15 +90,15 @@ for scene in $SCENES; do
       if grep -qw "$n" <<<"$NS"; then
         echo "adaptive,$scene,$seed,$n,$(evaluate "$scene" "$A/iter/$jj/tri.json" "$A/images" | tr ' ' ,)" >> "$CSV"
       else
-        p=$("$B/sse-eval" "$A/iter/$jj/tri.json" --images "$A/images" --reference "$R/set.json" --reference-images "$R/images" -q | jq .relative_sse)
-        echo "adaptive,$scene,$seed,$n,$p,," >> "$CSV"
+        read -r p med <<<"$(point_errors "$scene" "$A/iter/$jj/tri.json" "$A/images")"
+        echo "adaptive,$scene,$seed,$n,$p,,,$med" >> "$CSV"
       fi
     done
   done
   echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, the pipeline's error measure; seeds: $SEEDS; mean [min, max] over seeds"
   echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light against $ENV_REF_N directions relit"
-  printf "%-5s | %-27s %-27s %-18s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
-    "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"
+  printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
+    "median f." "(ad.)" ratio "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"
   for n in $NS; do
     row() { awk -F, -v me="$1" -v sc="$scene" -v n="$n" -v c="$2" '$1 == me && $2 == sc && $4 == n && $c != "" { print $c }' "$CSV"; }
     read -r fp fplo fphi <<<"$(row fixed 5 | stats)"
@@ -100,12 +107,14 @@ for scene in $SCENES; do
     read -r ae aelo aehi <<<"$(row adaptive 6 | stats)"
     read -r fm _ _ <<<"$(row fixed 7 | stats)"
     read -r am _ _ <<<"$(row adaptive 7 | stats)"
+    read -r fd _ _ <<<"$(row fixed 8 | stats)"
+    read -r ad _ _ <<<"$(row adaptive 8 | stats)"
     # the fewest adaptive images whose mean point-light error (over the seeds) is at most fixed n's mean
     need=$(awk -F, -v sc="$scene" -v f="$fp" '$1 == "adaptive" && $2 == sc { s[$4] += $5; k[$4]++ }
       END { best = ""; for (n in s) if (s[n] / k[n] <= f && (best == "" || n + 0 < best + 0)) best = n; print (best == "" ? "-" : best) }' "$CSV")
     needr=$([ "$need" = - ] && echo "> 1024" || awk -v a="$need" -v n="$n" 'BEGIN { printf "%d = %.2f n", a, a / n }')
-    printf "%-5s | %-27s %-27s %-18s | %-27s %-27s %-7s | %-9s %-9s\n" "$n" "$fp [$fplo, $fphi]" "$ap [$aplo, $aphi]" "$needr" \
-      "$fe [$felo, $fehi]" "$ae [$aelo, $aehi]" "$(awk -v a="$ae" -v f="$fe" 'BEGIN { printf "%.2f", a / f }')" "$fm" "$am"
+    printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" "$n" "$fp [$fplo, $fphi]" "$ap [$aplo, $aphi]" "$needr" \
+      "$fd" "$ad" "$(awk -v a="$ad" -v f="$fd" 'BEGIN { printf "%.2f", a / f }')" "$fe [$felo, $fehi]" "$ae [$aelo, $aehi]" "$(awk -v a="$ae" -v f="$fe" 'BEGIN { printf "%.2f", a / f }')" "$fm" "$am"
   done
   # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
   for x in "adaptive $(( n0 + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \

@@ -15,8 +15,9 @@ int main(int argc, char** argv) {
   tool.app
       .add_option("--mode", mode,
                   "hemisphere: exactly N, each charge mirrored below the horizon; sphere: the paper's, 2N "
-                  "charges on the whole sphere, keep z >= 0 (the count varies)")
-      ->check(CLI::IsMember({"hemisphere", "sphere"}))
+                  "charges on the whole sphere, keep z >= 0 (the count varies); spiral: exactly N on the golden-angle "
+                  "spiral, at once (no charges, no seed: for dense references, where the optimiser takes minutes)")
+      ->check(CLI::IsMember({"hemisphere", "sphere", "spiral"}))
       ->capture_default_str();
   tool.app.add_option("--charges", opt.charges, "sphere mode: charges on the whole sphere (default 2N)")
       ->check(CLI::Range(2, 2000000));
@@ -26,7 +27,13 @@ int main(int argc, char** argv) {
   tool.app.add_option("-o,--output", out, "set manifest to write (- = stdout)")->capture_default_str();
   return tool.run(argc, argv, [&] {
     opt.mode = mode == "sphere" ? rf::PatternMode::sphere : rf::PatternMode::hemisphere;
-    const rf::Pattern p = rf::fixed_pattern(opt);
+    rf::Pattern p;
+    if (mode == "spiral") {
+      p.directions = rf::spiral_hemisphere(opt.count);
+      rf::nearest_neighbour_angles(p.directions, &p.min_nn_rad, &p.mean_nn_rad);
+    } else {
+      p = rf::fixed_pattern(opt);
+    }
     rf::DirectionSet set;
     for (size_t i = 0; i < p.directions.size(); ++i) {
       set.ids.push_back(static_cast<int>(i));
@@ -37,13 +44,14 @@ int main(int argc, char** argv) {
     rf::json doc = rf::set_to_json(set);
     doc["pattern"] = {{"mode", mode},
                       {"count", static_cast<int>(p.directions.size())},
-                      {"charges", p.charges},
-                      {"seed", opt.seed},
-                      {"energy", p.energy},
-                      {"iterations", p.iterations},
-                      {"max_force", p.max_force},
                       {"min_nn_rad", p.min_nn_rad},
                       {"mean_nn_rad", p.mean_nn_rad}};
+    if (mode != "spiral")
+      doc["pattern"].update({{"charges", p.charges},
+                             {"seed", opt.seed},
+                             {"energy", p.energy},
+                             {"iterations", p.iterations},
+                             {"max_force", p.max_force}});
     doc["producer"] = rf::producer(tool.name(), tool.args(), {});
     rf::write_manifest(out, doc, "set");
   });
