@@ -132,11 +132,14 @@ done
 # and last iterations (wall and CPU), each run twice (A B A B) and the median of the two quoted.
 echo "# refine-next + triangulate at 453x224 (bottle), per new image; paper: 1.9 s per image for the analysis"
 A=$W/speed-453x224
+# a session made by another build is made again: its caches (inner products, analysis) may be of another format, and
+# refine-next would then recompute every pair, timing what this build never does
+[ "$(cat "$A/built-by" 2>/dev/null)" = "$("$B/refine-next" --version)" ] || rm -rf "$A"
 n0=${n0:-64} m=${m:-16}
 iters=$(( (1024 - n0) / m ))
 make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 WIDTH=453 HEIGHT=224 \
   "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1
-first=""
+"$B/refine-next" --version > "$A/built-by"
 for round in 1 2; do
   for j in 1 $((iters - 1)); do
     jj=$(printf %03d $j); pj=$(printf %03d $((j - 1))); nx=$(printf %03d $((j + 1)))
