@@ -226,6 +226,13 @@ void nearest_neighbour_angles(const std::vector<Vec3>& dirs, double* min_rad, do
 }
 
 Pattern fixed_pattern(const PatternOptions& opt) {
+  if (opt.mode == PatternMode::spiral) {
+    if (opt.count < 2) throw Error("", "count", "needs at least 2 directions, got " + std::to_string(opt.count));
+    Pattern p;
+    p.directions = spiral_hemisphere(opt.count);
+    nearest_neighbour_angles(p.directions, &p.min_nn_rad, &p.mean_nn_rad);
+    return p;
+  }
   const bool mirrored = opt.mode == PatternMode::hemisphere;
   const int n = mirrored ? opt.count : (opt.charges > 0 ? opt.charges : 2 * opt.count);
   if (n < 2) throw Error("", "count", "needs at least 2 charges, got " + std::to_string(n));

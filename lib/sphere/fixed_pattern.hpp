@@ -15,6 +15,9 @@ enum class PatternMode {
   // reach the equilibrium of a mirror-symmetric whole-sphere configuration. The image repels its charge from the
   // horizon, so no direction lies on or below it.
   hemisphere,
+  // Exactly `count` on the golden-angle spiral (spiral_hemisphere), at once: no charges, no seed. For dense
+  // references, where the equilibrium of tens of thousands of charges takes minutes to hours.
+  spiral,
 };
 
 struct PatternOptions {

@@ -27,6 +27,22 @@ INSTANTIATE_TEST_SUITE_P(Minima, ThomsonTest,
                          ::testing::Values(Thomson{100, 4448.350634331}, Thomson{200, 18438.842717530},
                                            Thomson{470, 104822.886324279}));
 
+TEST(FixedPattern, SpiralModeIsTheSpiralWithItsNeighbourAngles) {
+  PatternOptions opt;
+  opt.mode = PatternMode::spiral;
+  opt.count = 500;
+  const Pattern p = fixed_pattern(opt);
+  const std::vector<Vec3> s = spiral_hemisphere(500);
+  ASSERT_EQ(p.directions.size(), s.size());
+  for (size_t i = 0; i < s.size(); ++i) EXPECT_EQ(p.directions[i], s[i]);
+  EXPECT_EQ(p.charges, 0);
+  double mn = 0, mean = 0;
+  nearest_neighbour_angles(s, &mn, &mean);
+  EXPECT_EQ(p.min_nn_rad, mn);
+  EXPECT_EQ(p.mean_nn_rad, mean);
+  EXPECT_GT(p.min_nn_rad, 0.8 * p.mean_nn_rad);  // no clumps: the closest pair is near the mean spacing
+}
+
 TEST(FixedPattern, HemisphereModeGivesExactlyNAboveTheHorizon) {
   for (int n : {2, 17, 256}) {
     PatternOptions opt;

@@ -26,14 +26,10 @@ int main(int argc, char** argv) {
   tool.app.add_option("--max-iterations", opt.max_iterations, "optimiser iterations at most")->capture_default_str();
   tool.app.add_option("-o,--output", out, "set manifest to write (- = stdout)")->capture_default_str();
   return tool.run(argc, argv, [&] {
-    opt.mode = mode == "sphere" ? rf::PatternMode::sphere : rf::PatternMode::hemisphere;
-    rf::Pattern p;
-    if (mode == "spiral") {
-      p.directions = rf::spiral_hemisphere(opt.count);
-      rf::nearest_neighbour_angles(p.directions, &p.min_nn_rad, &p.mean_nn_rad);
-    } else {
-      p = rf::fixed_pattern(opt);
-    }
+    opt.mode = mode == "sphere"   ? rf::PatternMode::sphere
+               : mode == "spiral" ? rf::PatternMode::spiral
+                                  : rf::PatternMode::hemisphere;
+    const rf::Pattern p = rf::fixed_pattern(opt);
     rf::DirectionSet set;
     for (size_t i = 0; i < p.directions.size(); ++i) {
       set.ids.push_back(static_cast<int>(i));
@@ -46,7 +42,7 @@ int main(int argc, char** argv) {
                       {"count", static_cast<int>(p.directions.size())},
                       {"min_nn_rad", p.min_nn_rad},
                       {"mean_nn_rad", p.mean_nn_rad}};
-    if (mode != "spiral")
+    if (opt.mode != rf::PatternMode::spiral)  // the charges' equilibrium
       doc["pattern"].update({{"charges", p.charges},
                              {"seed", opt.seed},
                              {"energy", p.energy},
