@@ -95,6 +95,16 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
+double inner_product(const AnalysisImage& a, const AnalysisImage& b) {
+  const float *x = a.pixels.get(), *y = b.pixels.get();
+  const size_t n = a.size(), whole = n - n % 8;
+  double s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  for (size_t i = 0; i < whole; i += 8)
+    for (size_t l = 0; l < 8; ++l) s[l] += static_cast<double>(x[i + l]) * y[i + l];
+  for (size_t i = whole; i < n; ++i) s[i - whole] += static_cast<double>(x[i]) * y[i];
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
 AnalysisImage read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,
                                   const std::string& cache_dir, bool* hit) {
   if (hit) *hit = false;

@@ -20,6 +20,12 @@ struct AnalysisImage {
   size_t size() const { return static_cast<size_t>(width) * height * 3; }
 };
 
+// <a, b> over the floats (same size), summed in double: eight partial sums over interleaved lanes, added pairwise
+// at the end. The order is fixed, so a product is the same number on every run and with any threads; the eight
+// independent sums let the additions overlap (one running sum is a chain of dependent additions) and each carries an
+// eighth of the terms' rounding.
+double inner_product(const AnalysisImage& a, const AnalysisImage& b);
+
 // crop_and_box(read_field_image(path, like), roi, box): from `cache_dir`/<file name>.f32 when that entry matches
 // `path`, else from the EXR (and the entry is written). `cache_dir` empty: no cache. *hit (if given): from the cache.
 AnalysisImage read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 
@@ -78,6 +79,41 @@ TEST(AnalysisCache, NeverDisagreesWithTheImages) {
   Image same = ramp(20, 10, 1, "narrow");
   EXPECT_EQ(px(read_analysis_image(p, &same, roi, 2, cache, &hit)), px(c));
   EXPECT_TRUE(hit);
+}
+
+AnalysisImage held(std::vector<float> v, int w, int h) {
+  AnalysisImage a;
+  a.width = w, a.height = h;
+  auto p = std::make_shared<std::vector<float>>(std::move(v));
+  a.pixels = std::shared_ptr<const float>(p, p->data());
+  return a;
+}
+
+// The eight-lane sum against a compensated long-double sum, on hard cases: terms from 1e-6 to 1e6 with both signs, a
+// size that is not a multiple of 8 (the tail), a black image, a 453x224 image (the paper's resolution); and it is
+// symmetric to the bit.
+TEST(AnalysisCache, InnerProductIsTheSumToRounding) {
+  for (const auto& [w, h] : {std::pair{7, 11}, std::pair{1, 1}, std::pair{453, 224}}) {
+    const size_t n = static_cast<size_t>(w) * h * 3;
+    std::vector<float> x(n), y(n), zero(n, 0.f);
+    uint32_t state = 12345;
+    auto next = [&] { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = static_cast<float>(std::pow(10.0, 12 * next() - 6) * (next() < 0.3 ? -1 : 1));
+      y[i] = static_cast<float>(std::pow(10.0, 12 * next() - 6));
+    }
+    long double sum = 0, c = 0, abs = 0;  // Kahan
+    for (size_t i = 0; i < n; ++i) {
+      const long double t = static_cast<long double>(x[i]) * y[i], u = t - c, v = sum + u;
+      c = (v - sum) - u, sum = v, abs += t < 0 ? -t : t;
+    }
+    const AnalysisImage a = held(x, w, h), b = held(y, w, h), black = held(zero, w, h);
+    const double got = inner_product(a, b);
+    EXPECT_LE(std::abs(got - static_cast<double>(sum)), 1e-15 * static_cast<double>(abs) * (1 + n / 8.0))
+        << w << "x" << h;
+    EXPECT_EQ(got, inner_product(b, a));
+    EXPECT_EQ(inner_product(a, black), 0.0);
+  }
 }
 
 }  // namespace

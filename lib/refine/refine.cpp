@@ -47,17 +47,6 @@ std::string error_measure_name(ErrorMeasure m) {
   return "";
 }
 
-namespace {
-
-double dot(const AnalysisImage& a, const AnalysisImage& b) {
-  const float *x = a.pixels.get(), *y = b.pixels.get();
-  double s = 0;
-  for (size_t i = 0, n = a.size(); i < n; ++i) s += static_cast<double>(x[i]) * y[i];
-  return s;
-}
-
-}  // namespace
-
 RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
                     const InnerProducts& cache, InnerProducts& inner, double previous_total, int previous_plateau) {
   const int n = static_cast<int>(tri.ids.size());
@@ -133,7 +122,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     const size_t threads = static_cast<size_t>(thread_count());
     in_batches(threads, static_cast<int>(threads), [&](size_t t) {  // one stripe of the pairs per thread
       for (size_t k = t; k < missing.size(); k += threads)
-        values[k] = dot(imgs.at(missing[k].first), imgs.at(missing[k].second));
+        values[k] = inner_product(imgs.at(missing[k].first), imgs.at(missing[k].second));
     });
     for (size_t k = 0; k < missing.size(); ++k) inner[missing[k]] = values[k];
   }

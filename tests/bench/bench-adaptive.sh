@@ -130,13 +130,14 @@ done
 
 # Speed at the paper's resolution: one adaptive bottle session at 453x224, refine-next + triangulate timed at its first
 # and last iterations (wall and CPU), each run twice (A B A B) and the median of the two quoted.
-echo "# refine-next + triangulate at 453x224 (bottle), per new image; paper: 1.9 s per image for the analysis"
+echo "# refine-next + triangulate at 453x224 (bottle), per new image; paper: 1.9 s per image for the analysis; anchor: bare OpenEXR reads"
 A=$W/speed-453x224
 # a session made by another build is made again: its caches (inner products, analysis) may be of another format, and
 # refine-next would then recompute every pair, timing what this build never does
 [ "$(cat "$A/built-by" 2>/dev/null)" = "$("$B/refine-next" --version)" ] || rm -rf "$A"
 n0=${n0:-64} m=${m:-16}
 iters=$(( (1024 - n0) / m ))
+make -s --no-print-directory -C "$ROOT" build/bench-exr-read
 make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 WIDTH=453 HEIGHT=224 \
   "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1
 "$B/refine-next" --version > "$A/built-by"
@@ -151,14 +152,17 @@ for round in 1 2; do
     ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/r.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
         -m "$m" --cache iter/$pj/inner.json --analysis-cache cache/analysis --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" --stats "$T/st.json" )
     /usr/bin/time -f '%e %U %S' -o "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
-    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions) \(.images_from_cache)"' "$T/st.json")" >> "$W/speed.txt.$round"
+    # the anchor, in the same round: OpenEXR alone decoding the iteration's new images (their ids are consecutive)
+    first=$(jq --argjson j "$j" '[.directions[] | select(.iteration == $j) | .id] | min' "$A/iter/$jj/set.json")
+    /usr/bin/time -f '%e %U %S' -o "$T/x.time" "$ROOT/build/bench-exr-read" "$A/images" "$first" "$m" 1 >/dev/null
+    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions) \(.images_from_cache)"' "$T/st.json") $(cat "$T/x.time")" >> "$W/speed.txt.$round"
     rm -rf "$T"
   done
 done
 for j in 1 $((iters - 1)); do
-  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12 }
-    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall)\n",
-          j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m) }' "$W/speed.txt.1" "$W/speed.txt.2"
+  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12 }
+    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall); anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image, ratio %.2f\n",
+          j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m), m, 1000 * x / k / m, c / x }' "$W/speed.txt.1" "$W/speed.txt.2"
 done
 rm -f "$W/speed.txt.1" "$W/speed.txt.2"
 echo "CSV: $CSV"
