@@ -208,6 +208,13 @@ session_diff := $(shell jq -r --argjson now '$(session_params)' '.parameters | t
 ifneq ($(session_diff),)
 $(error $(SESSION_JSON): the session was started with $(session_diff); use another SESSION or the same settings)
 endif
+# a session started by an older build lacks the settings added since; it ran with their defaults, so one given on the
+# command line or in the environment is refused (a default, from the makefiles, goes on)
+session_unrecorded := $(shell jq -r --argjson now '$(session_params)' '($$now | keys) - (.parameters | keys) | join(" ")' $(SESSION_JSON) 2>&1)
+session_given := $(strip $(foreach v,$(session_unrecorded),$(if $(filter command environment override,$(origin $(v))),$(v)=$($(v)))))
+ifneq ($(session_given),)
+$(error $(SESSION_JSON): the session was started by an older build, which did not record $(session_given) and ran with the default; use another SESSION or leave it at the default)
+endif
 endif
 
 # Written under a lock (two makes may start a new session at once); precious, so that a make stopped by it does not

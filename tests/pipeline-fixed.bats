@@ -8,7 +8,7 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
 @test "fixed.mk: builds a session, prints its summary, and a re-run does nothing" {
   run fixed SESSION=s N=64 summary
   [ "$status" -eq 0 ]
-  [[ "$output" == *"pattern    64 directions"* ]]
+  [[ "$output" == *"pattern    64 directions (hemisphere mode, 128 charges, seed 1): nearest neighbour min "*", Coulomb energy "* ]]
   [[ "$output" == *"weights    studio.exr"* ]]
   [[ "$output" == *"error      against 150 reference directions"* ]]
   for f in iter/000/set.json iter/000/tri.json iter/000/capture.json light/studio.json maps/studio.exr \
@@ -17,6 +17,10 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   jq -e '.set == "iter/000/set.json"' s/iter/000/tri.json  # paths are relative to the session
   run fixed SESSION=s N=64
   [[ "$output" == *"Nothing to be done"* ]]
+  # a spiral has no charges, seed or energy: its summary says what it has
+  run fixed SESSION=sp N=24 MODE=spiral summary
+  [ "$status" -eq 0 ]
+  [[ "$output" == *"pattern    24 directions (spiral mode): nearest neighbour min "*"°, mean "*"°"$'\n'* ]]
 }
 
 @test "fixed.mk: a lost step is redone alone and the result is byte-identical" {
@@ -58,6 +62,15 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   run fixed SESSION=s N=32 ROTATE_DEG=30 LIGHT=turned   # another light in the same session is fine
   [ "$status" -eq 0 ]
   [ -s s/light/turned.json ]
+  # a session an older build started (it recorded no LENS_RADIUS): the default goes on, another value is refused
+  jq 'del(.parameters.LENS_RADIUS)' s/session.json > old.json && mv old.json s/session.json
+  rm -rf before && cp -r s before
+  run fixed SESSION=s N=32 LENS_RADIUS=0.3
+  [ "$status" -ne 0 ]
+  [[ "$output" == *"s/session.json: the session was started by an older build, which did not record LENS_RADIUS=0.3 and ran with the default; use another SESSION or leave it at the default"* ]]
+  diff -r --exclude=log s before
+  run fixed SESSION=s N=32
+  [ "$status" -eq 0 ]
 }
 
 @test "fixed.mk CAMERA=hdr-sim: every image merged from a bracket with the session's recovered response" {
