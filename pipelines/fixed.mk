@@ -31,7 +31,7 @@ $(TRI): $(SET)
 	$(step) $(BIN)/triangulate $(call in_session,$<) -o $(call in_session,$@)
 
 summary: all
-	@jq -r '"pattern    \(.directions | length) directions (\(.pattern.mode) mode, \(.pattern.charges) charges, seed \(.pattern.seed)): " + "nearest neighbour min \(.pattern.min_nn_rad * 57.29577951308232 * 1000 | round / 1000)°, mean \(.pattern.mean_nn_rad * 57.29577951308232 * 1000 | round / 1000)°, Coulomb energy \(.pattern.energy * 1000 | round / 1000)"' $(SET)
+	@jq -r '.pattern as $$p | "pattern    \(.directions | length) directions (\($$p.mode) mode" + (if $$p.charges then ", \($$p.charges) charges, seed \($$p.seed)" else "" end) + "): nearest neighbour min \($$p.min_nn_rad * 57.29577951308232 * 1000 | round / 1000)°, mean \($$p.mean_nn_rad * 57.29577951308232 * 1000 | round / 1000)°" + (if $$p.energy then ", Coulomb energy \($$p.energy * 1000 | round / 1000)" else "" end)' $(SET)
 	@jq -r '"capture    \(.images | length) images of \(.camera) with the \(.kernel) kernel, \(.width)x\(.height)"' $(CAPTURE)
 	@jq -r '.stats | "triangles  \(.triangles) triangles, \(.boundary) boundary directions, covering \(.covered_sr * 10000 | round / 10000) of 6.2832 sr, largest circumradius \(.max_circumradius_rad * 57.29577951308232 * 100 | round / 100)°"' $(TRI)
 	@jq -r '"weights    \(.light.file | split("/") | last) (\(.light.width)x\(.light.height) \(.light.projection), \(.scheme)): sum of k = \(.totals.sum_k | map(. * 10000 | round / 10000)), light from below the horizon dropped: \(.totals.dropped_fraction | map(. * 1000 | round / 10) | tostring)%"' $(WEIGHTS)
