@@ -293,7 +293,16 @@ lp_note() {  # content note...: read, each note one line on stderr, the images w
   run --separate-stderr lp-import cut/dirs.lp -o imp
   [ "$status" -eq 1 ]
   assert_one_line_error lp-import cut/jpg/b.jpg "cannot read JPEG (damaged or not a JPEG file): Premature end of JPEG file"
-  [ ! -e imp/set.json ]
+  [ ! -e imp/set.json ] && [ -z "$(ls imp/images)" ]  # nothing written, not even the good first image
+  # a folder imported before is left as it was when a new import of it is refused
+  printf '2\njpg/a.jpg 0 0 1\njpg/a.jpg 0.6 0 0.8\n' > cut/good.lp
+  lp-import cut/good.lp -o imp 2>/dev/null
+  cp -r imp imp-before
+  cp "$ROOT/tests/data/rti/loewenkopf/jpg/Loewenkopf_klein_0001.jpg" cut/jpg/c.jpg
+  printf '2\njpg/c.jpg 0 0 1\njpg/b.jpg 0.6 0 0.8\n' > cut/dirs.lp
+  run --separate-stderr lp-import cut/dirs.lp -o imp
+  [ "$status" -eq 1 ]
+  diff -r imp imp-before
   jq -n '{schema: "rf/set/1", convention: "rf-zup", iteration: 0, directions: [{id: 0, theta_rad: 0.6, phi_rad: 0}]}' > one.json
   run --separate-stderr replay cut/dirs.lp --set one.json --out-dir out
   [ "$status" -eq 1 ]

@@ -32,10 +32,12 @@ int main(int argc, char** argv) {
     std::string source = "Imported by lp-import from " + lp + " (" + std::to_string(src.ids.size()) +
                          " lights; images decoded to linear light: 8-bit through the sRGB curve, 16-bit as 0-65535 "
                          "for 0-1, OpenEXR as it is).\nid  direction (x, y, z; the .lp's frame)  file\n";
+    // Every image checked before any is written (a second decode), so that bad input leaves a folder imported
+    // before as it was: one size for all, and not all black.
     int width = 0, height = 0;
     bool lit = false;
     for (size_t i = 0; i < src.ids.size(); ++i) {
-      rf::Image img = rf::read_source_image(src, static_cast<int>(i));
+      const rf::Image img = rf::read_source_image(src, static_cast<int>(i));
       for (float v : img.rgb) lit = lit || v != 0;
       if (i == 0) width = img.width, height = img.height;
       if (img.width != width || img.height != height)
@@ -43,6 +45,12 @@ int main(int argc, char** argv) {
                         "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the first image (" +
                             src.files[0] + ") " + std::to_string(width) + "x" + std::to_string(height) +
                             ": a capture's images must all be one size");
+    }
+    if (!lit)
+      throw rf::Error(lp, "",
+                      "every image of the capture is black: nothing was recorded (look at the exposure, or the files)");
+    for (size_t i = 0; i < src.ids.size(); ++i) {
+      rf::Image img = rf::read_source_image(src, static_cast<int>(i));
       img.attrs["id"] = std::to_string(src.ids[i]);
       img.attrs["kernel"] = src.kernel;
       img.attrs["theta_rad"] = rf::attr_number(rf::theta_of(src.dirs[i]));
@@ -59,9 +67,6 @@ int main(int argc, char** argv) {
                     src.dirs[i].z());
       source += line + src.files[i] + "\n";
     }
-    if (!lit)
-      throw rf::Error(lp, "",
-                      "every image of the capture is black: nothing was recorded (look at the exposure, or the files)");
     rf::json doc = rf::set_to_json(set);
     doc["producer"] = rf::producer(tool.name(), tool.args(), {lp});
     // the images first, the set (what makes the folder a dense set) last
