@@ -105,6 +105,11 @@ setup() {
   cmp <(jq 'del(.producer)' a.json) <(jq 'del(.producer)' b.json)
   cmp <(jq 'del(.producer)' ea.json) <(jq 'del(.producer)' eb.json)
   cmp ia.json ib.json
+  # a cache of other images (here another box filter) is not used, and a note says so
+  run --separate-stderr refine-next s1.json --tri t1.json -m 8 --box 2 --cache i0.json -o c.json --errors ec.json --stats sc.json
+  [ "$status" -eq 0 ]
+  [[ "$stderr" == "refine-next: i0.json: note: its inner products are of other images ({"*'"box":1'*", not {"*'"box":2'*"}); computing them again" ]]
+  jq -e '.pairs_reused == 0' sc.json
 }
 
 @test "refine-next: stopping rules: budget, tolerance, minimum radius, and a stopped set carries on" {

@@ -108,7 +108,13 @@ int main(int argc, char** argv) {
                           {"box", opt.box}};
     rf::InnerProducts cache, inner;
     if (!cache_path.empty() && rf::file_exists(cache_path)) {
-      cache = rf::inner_from_json(rf::read_manifest(cache_path, "inner"), config);
+      const rf::json doc = rf::read_manifest(cache_path, "inner");
+      cache = rf::inner_from_json(doc, config);
+      if (cache.empty() && !doc["pairs"].empty())  // said, since every pair is then computed again (minutes, not s)
+        std::fprintf(stderr,
+                     "%s: %s: note: its inner products are of other images (%s, not %s); computing them again\n",
+                     tool.name().c_str(), cache_path.c_str(), doc.value("images", rf::json()).dump().c_str(),
+                     config.dump().c_str());
       inputs.push_back(cache_path);
     }
     // The previous iteration's total error, for the plateau rule: recorded in this set by the refine-next that made it.
