@@ -14,8 +14,11 @@ M ?= 16
 MIN_RADIUS_DEG ?= 2
 TOLERANCE ?= 0.005
 BUDGET ?= 0
-PLATEAU ?= 0
-PATIENCE ?= 3
+# stop when the field's estimated relative error (refine-next's, from its own images) fell by less than 0.5% in each
+# of 5 iterations in a row: measured on bench-adaptive's 9 sessions (TOLERANCE=0), the board stops at 560-640 images
+# with 1.03-1.06x the error it has at 1024, the bottle and the figure, still improving, never before 1024 (docs/results.md)
+PLATEAU ?= 0.005
+PATIENCE ?= 5
 # how refine-next ranks the triangles: loo-area2 | loo-area | loo (leave-one-out) | projection (the paper's Eq. 7)
 ERROR_MEASURE ?= loo-area2
 # LIGHT_AWARE=1: refine for the target light (MAP turned by ROTATE_DEG): loo-area2 with the light's energy over each
@@ -86,6 +89,7 @@ $(FINAL_TRI): $(FINAL_SET)
 
 summary: all
 	@jq -r '"adaptive   \(.directions | length) directions after \(.iteration) iterations from \([.directions[] | select(.iteration == 0)] | length)" + (if .stopped then ", stopped: \(.stopped)" else "" end)' $(FINAL_SET)
+	@jq -r '.iteration as $$j | if .refinement.estimated_relative_error then "estimate   relative error \(.refinement.estimated_relative_error * 1e5 | round / 1e5), estimated from its own images (no reference) over the \([.directions[] | select(.iteration < $$j)] | length) directions before the last iteration; PLATEAU reads it" else empty end' $(FINAL_SET)
 	$(scheme_summary)
 	@jq -r '"error      $(EVAL_WHAT): total SSE \(.total_sse * 1000 | round / 1000), relative \(.relative_sse * 1e5 | round / 1e5)"' $(EVAL)
 	@echo "files      $(FINAL_SET) (and iter/*/errors.json: the choices of every iteration)"

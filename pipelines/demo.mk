@@ -24,7 +24,7 @@ share_rig = mkdir -p $(SESSION)/$(1) && for f in rig calibration calibration.jso
 
 summary:
 	@$(MAKE) --no-print-directory -s -f $(RF_ROOT)/pipelines/adaptive.mk SESSION=$(SESSION)/adaptive $(COMMON) \
-	  N0=$(N0) ITERATIONS=$(ITERATIONS) M=$(M) TOLERANCE=0 all two-level
+	  N0=$(N0) ITERATIONS=$(ITERATIONS) M=$(M) TOLERANCE=0 PLATEAU=0 PATIENCE=3 all two-level
 	@# one rig, calibrated once, one reference measured once: the other runs start with the adaptive run's (copied
 	@# whole with their times, then renamed, so a copy cut short is never taken for a finished one)
 	@$(call share_rig,fixed)
@@ -32,7 +32,7 @@ summary:
 	@# the same adaptive session refined for the light it is relit in (studio.exr, LIGHT_AWARE=1)
 	@$(call share_rig,light-aware)
 	@$(MAKE) --no-print-directory -s -f $(RF_ROOT)/pipelines/adaptive.mk SESSION=$(SESSION)/light-aware $(COMMON) \
-	  N0=$(N0) ITERATIONS=$(ITERATIONS) M=$(M) TOLERANCE=0 LIGHT_AWARE=1 all
+	  N0=$(N0) ITERATIONS=$(ITERATIONS) M=$(M) TOLERANCE=0 PLATEAU=0 PATIENCE=3 LIGHT_AWARE=1 all
 	@echo "demo: the $(SCENE) on the virtual rig, narrow kernel, $(RES)x$(RES), against $(REF_N) reference directions"
 	@jq -r '"adaptive: \(.directions | length) directions, \([.directions[] | select(.iteration > 0)] | length) inserted in \(.iteration) iterations" + (if .stopped then " (stopped: \(.stopped))" else "" end)' \
 	  $(SESSION)/adaptive/iter/$(shell printf %03d $(ITERATIONS))/set.json

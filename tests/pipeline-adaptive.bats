@@ -10,6 +10,9 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   run adaptive SESSION=s N0=48 ITERATIONS=3 M=8 TOLERANCE=0 summary
   [ "$status" -eq 0 ]
   [[ "$output" == *"adaptive   72 directions after 3 iterations from 48"* ]]
+  # the field's own estimate of its error, that of iteration 2's errors.json (64 directions), as the set records it
+  est=$(jq '.estimated_relative_error * 1e5 | round / 1e5' s/iter/002/errors.json)
+  [[ "$output" == *"estimate   relative error $est, estimated from its own images (no reference) over the 64 directions before the last iteration"* ]]
   [ "$(ls s/images | wc -l)" -eq 72 ]
   for j in 000 001 002; do [ -s s/iter/$j/errors.json ] && [ -s s/iter/$j/inner.json ]; done
   run adaptive SESSION=s N0=48 ITERATIONS=3 M=8 TOLERANCE=0

@@ -192,3 +192,29 @@ setup() {
   assert_one_line_error refine-next bad.json "directions[3].source_id: is missing"
   [ ! -e n3.json ]
 }
+
+@test "refine-next: the field's estimated relative error weights each direction by its solid angle; the plateau rule reads it" {
+  refine-next set.json --tri tri.json -m 8 -o s1.json --errors e0.json
+  # sum(e_i A_i) / sum(|I_i|^2 A_i), A_i a third of the solid angle of i's triangles, computed here from tri.json
+  jq -n -e --slurpfile t tri.json --slurpfile e e0.json '
+    def dot(a; b): a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    def cross(a; b): [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    ($t[0].vertices | map({(.id | tostring): .dir}) | add) as $d
+    | ([$t[0].triangles[] | [.ids[] | tostring] as $i | $d[$i[0]] as $a | $d[$i[1]] as $b | $d[$i[2]] as $c
+        | (2 * atan2(dot($a; cross($b; $c)) | fabs; 1 + dot($a; $b) + dot($b; $c) + dot($c; $a)) / 3) as $w
+        | $i[] | {id: ., w: $w}] | group_by(.id) | map({(.[0].id): (map(.w) | add)}) | add) as $A
+    | (($e[0].directions | map(.error * $A[.id | tostring]) | add)
+       / ($e[0].directions | map(.norm2 * $A[.id | tostring]) | add)) as $want
+    | $want > 0 and (($e[0].estimated_relative_error - $want) | fabs) <= 1e-12 * $want'
+  jq -n -e --slurpfile s s1.json --slurpfile e e0.json '$s[0].refinement.estimated_relative_error == $e[0].estimated_relative_error'
+  rig-render --scene bottle --set s1.json --out-dir images --width 24 --height 24
+  triangulate s1.json -o t1.json
+  # any change counts as flat under a plateau of 10: the next iteration stops, saying why
+  refine-next s1.json --tri t1.json -m 8 --plateau 10 --patience 1 -o s2.json --errors e1.json
+  jq -e '(.stopped | startswith("error plateau: the field'"'"'s estimated relative error fell by less than 10")) and (.directions | length) == 72' s2.json
+  jq -e '.plateau_count == 1' e1.json
+  # a set from an older build records no estimate: the count starts again, nothing stops
+  jq 'del(.refinement.estimated_relative_error)' s1.json > old.json
+  refine-next old.json --tri t1.json -m 8 --plateau 10 --patience 1 -o s3.json --errors e3.json
+  jq -e '(has("stopped") | not) and (.directions | length) == 80' s3.json
+}

@@ -48,7 +48,7 @@ std::string error_measure_name(ErrorMeasure m) {
 }
 
 RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
-                    const InnerProducts& cache, InnerProducts& inner, double previous_total, int previous_plateau) {
+                    const InnerProducts& cache, InnerProducts& inner, double previous_estimate, int previous_plateau) {
   const int n = static_cast<int>(tri.ids.size());
   if (tri.ids != set.ids) throw Error("", "triangulation", "is not the triangulation of this set (its ids differ)");
   for (int i = 0; i < n; ++i)
@@ -167,14 +167,23 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
                            : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
     r.tri_error[t] = e * std::pow(omega, area_power);
   }
+  // The field's estimated relative error: each direction weighted by a third of its triangles' solid angle.
+  std::vector<double> share(n, 0.0);
+  for (int t = 0; t < nt; ++t) {
+    const double w = solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]) / 3;
+    for (int v : tri.tris[t]) share[v] += w;
+  }
+  double weighted_error = 0, weighted_norm2 = 0;
+  for (int i = 0; i < n; ++i) weighted_error += r.error[i] * share[i], weighted_norm2 += r.norm2[i] * share[i];
+  r.estimate = weighted_norm2 > 0 ? weighted_error / weighted_norm2 : 0;
 
   // 5. Stopping rules that need no insertion.
-  if (previous_total >= 0 && opt.plateau > 0) {
-    const bool flat = previous_total > 0 ? (previous_total - r.total_error) / previous_total < opt.plateau : true;
+  if (previous_estimate >= 0 && opt.plateau > 0) {
+    const bool flat = previous_estimate > 0 ? (previous_estimate - r.estimate) / previous_estimate < opt.plateau : true;
     r.plateau_count = flat ? previous_plateau + 1 : 0;
     if (r.plateau_count >= opt.patience) {
-      r.stop = "error plateau: the total error fell by less than " + std::to_string(opt.plateau) + " in " +
-               std::to_string(opt.patience) + " iterations in a row";
+      r.stop = "error plateau: the field's estimated relative error fell by less than " + std::to_string(opt.plateau) +
+               " in " + std::to_string(opt.patience) + " iterations in a row";
       return r;
     }
   }
@@ -374,6 +383,7 @@ json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasur
               {"skipped", skip},
               {"total_error", r.total_error},
               {"total_norm2", r.total_norm2},
+              {"estimated_relative_error", r.estimate},
               {"plateau_count", r.plateau_count},
               {"stop", r.stop.empty() ? json(nullptr) : json(r.stop)}};
 }

@@ -40,8 +40,8 @@ struct RefineOptions {
   double tolerance = 0;                    // triangles whose error relative to their images' energy is below
                                            // this are modelled well enough (0: refine while anything is left)
   int budget = 0;                          // images at most (0: no limit)
-  double plateau = 0;                      // stop when the total error fell by less than this fraction ...
-  int patience = 3;                        // ... in each of this many iterations in a row
+  double plateau = 0;  // stop when the field's estimated relative error fell by less than this fraction ...
+  int patience = 5;    // ... in each of this many iterations in a row
   // A replay source (refine-next --pool): each new direction is the source direction nearest the circumcentre among
   // those no direction of the set uses, inside the triangle's circumcircle; a triangle with none is not refinable
   // from this source. The pool's directions name their source_id (replay split).
@@ -72,17 +72,22 @@ struct RefineResult {
   std::vector<Insertion> inserted;
   std::vector<std::pair<std::array<int, 3>, std::string>> skipped;
   double total_error = 0, total_norm2 = 0;
+  // The field's relative error as its own images estimate it, no reference needed: each direction's error and energy
+  // weighted by its share of the solid angle (a third of its triangles'), sum(e_i A_i) / sum(|I_i|^2 A_i). With
+  // leave-one-out it tracks the point-light relative SSE against held-out references at 1.3-7.7x (median 3.5) and
+  // falls with it (bench-adaptive); the plateau rule reads it. The total error grows with the count of directions.
+  double estimate = 0;
   std::string stop;  // empty: go on
   int plateau_count = 0;
   long pairs_computed = 0, pairs_reused = 0;
   int images_read = 0, images_from_cache = 0;
 };
 
-// `previous_total` and `previous_plateau_count`: from the previous iteration's errors (negative: none). Images are
+// `previous_estimate` and `previous_plateau_count`: from the previous iteration's analysis (negative: none). Images are
 // read in parallel, one per thread: the caller sets OpenEXR's own pool (set_exr_threads(0) keeps each read on its
 // thread).
 RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
-                    const InnerProducts& cache, InnerProducts& inner_out, double previous_total,
+                    const InnerProducts& cache, InnerProducts& inner_out, double previous_estimate,
                     int previous_plateau_count);
 
 // The analysis as errors.json holds it (rf/errors/1) but for set, triangulation, iteration and producer: each

@@ -82,7 +82,7 @@ for scene in $SCENES; do
     m=${M:-$(awk '$1 == "M" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
     iters=$(( (1024 - n0) / m ))
     make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" ITERATIONS=$iters \
-      TOLERANCE=0 WIDTH="$RES" HEIGHT="$RES" "$A/iter/$(printf %03d $iters)/capture.json" "$A/iter/$(printf %03d $iters)/tri.json" >/dev/null 2>&1
+      TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH="$RES" HEIGHT="$RES" "$A/iter/$(printf %03d $iters)/capture.json" "$A/iter/$(printf %03d $iters)/tri.json" >/dev/null 2>&1
     for j in $(seq 0 $iters); do
       jj=$(printf %03d "$j")
       [ -s "$A/iter/$jj/tri.json" ] || "$B/triangulate" "$A/iter/$jj/set.json" -o "$A/iter/$jj/tri.json"
@@ -126,6 +126,26 @@ for scene in $SCENES; do
       | sort | . as $a | [10, 50, 90] | map($a[(($a | length) * . / 100 | floor)] * 100 | round / 100)
       | "  edge angles, \($name) (first seed): p10 \(.[0])° p50 \(.[1])° p90 \(.[2])° (narrow kernel d10% 4.87°, d50% 8.18°)"' "${x#*:}"
   done
+  # When to stop: where adaptive.mk's default plateau rule (PLATEAU, PATIENCE) would have stopped each session (they run
+  # to 1024 with it off), from the estimate each iteration's errors.json records, and the point-light error there
+  pl=$(awk '$1 == "PLATEAU" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")
+  pa=$(awk '$1 == "PATIENCE" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")
+  line="  when to stop (PLATEAU=$pl, PATIENCE=$pa, the pipeline's defaults), the estimate / the held-out error over the iterations from 192 images:"
+  for seed in $SEEDS; do
+    A=$W/adaptive-$scene-$RES-$seed
+    read -r stop ratios <<<"$(jq -n -r --argjson p "$pl" --argjson k "$pa" '[inputs | [(.directions | length), .estimated_relative_error]]
+      | . as $e | reduce range(1; length) as $j ({c: 0, stop: null};
+          if .stop then . else (if ($e[$j - 1][1] - $e[$j][1]) / $e[$j - 1][1] < $p then .c + 1 else 0 end) as $c
+          | {c: $c, stop: (if $c >= $k then $e[$j][0] else null end)} end) | "\(.stop // "none")"' "$A"/iter/*/errors.json)"
+    at=$(awk -F, -v sc="$scene" -v sd="$seed" -v n="$stop" '$1 == "adaptive" && $2 == sc && $3 == sd && $4 == n { print $5 }' "$CSV")
+    last=$(awk -F, -v sc="$scene" -v sd="$seed" '$1 == "adaptive" && $2 == sc && $3 == sd && $4 == 1024 { print $5 }' "$CSV")
+    est=$(for f in "$A"/iter/*/errors.json; do jq -r '"\(.directions | length) \(.estimated_relative_error)"' "$f"; done \
+      | awk -F'[ ,]' -v sc="$scene" -v sd="$seed" -v csv="$CSV" 'BEGIN { while ((getline l < csv) > 0) { split(l, f, ","); if (f[1] == "adaptive" && f[2] == sc && f[3] == sd) t[f[4]] = f[5] } }
+        $1 >= 192 && t[$1] > 0 { r = $2 / t[$1]; if (k == 0 || r < lo) lo = r; if (k == 0 || r > hi) hi = r; k++ } END { printf "%.2f-%.2f", lo, hi }')
+    if [ "$stop" = none ]; then line="$line seed $seed: no stop before 1024 (estimate/error $est);"
+    else line="$line seed $seed: at $stop images, $(awk -v a="$at" -v b="$last" 'BEGIN { printf "%.2f", a / b }')x the error at 1024 (estimate/error $est);"; fi
+  done
+  echo "$line"
 done
 
 # Speed at the paper's resolution: one adaptive bottle session at 453x224, refine-next + triangulate timed at its first
@@ -138,7 +158,7 @@ A=$W/speed-453x224
 n0=${n0:-64} m=${m:-16}
 iters=$(( (1024 - n0) / m ))
 make -s --no-print-directory -C "$ROOT" build/bench-exr-read
-make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 WIDTH=453 HEIGHT=224 \
+make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH=453 HEIGHT=224 \
   "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1
 "$B/refine-next" --version > "$A/built-by"
 for round in 1 2; do

@@ -38,7 +38,7 @@ for scene in $SCENES; do
       A=$W/light-aware-$scene-$RES-$map-$seed
       rm -rf "$A"
       t0=$(date +%s.%N)
-      make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" TOLERANCE=0 \
+      make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" TOLERANCE=0 PLATEAU=0 PATIENCE=3 \
         WIDTH="$RES" HEIGHT="$RES" MAP="$ENVMAPS/$map.exr" LIGHT_AWARE=1 "$A/iter/060/capture.json" "$A/iter/060/tri.json" >/dev/null 2>&1
       secs=$(echo "$(date +%s.%N) - $t0" | bc)  # the whole session to 1024 images, capture included
       for j in 012 028 060; do  # 64 + 16 j = 256, 512, 1024

@@ -81,7 +81,7 @@ for seed in $SEEDS; do
     echo "fixed,$seed,$n,${e/ /,},${q/ /,},${t// /,}" >> "$CSV"
   done
   A=$W/adaptive-$seed; rm -rf "$A"
-  t=$(timed bash -c "run_make adaptive.mk SESSION=$A SEED=$seed ITERATIONS=$iters TOLERANCE=0")
+  t=$(timed bash -c "run_make adaptive.mk SESSION=$A SEED=$seed ITERATIONS=$iters TOLERANCE=0 PLATEAU=0 PATIENCE=3")
   for n in $NS; do
     j=$(printf %03d $(( (n - n0) / m )))
     [ "$(jq '.directions | length' "$A/iter/$j/set.json")" -eq "$n" ] || { echo "bench-replay: $A/iter/$j/set.json: not $n directions" >&2; exit 1; }

@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
       ->check(rf::non_negative())
       ->capture_default_str();
   tool.app.add_option("--budget", opt.budget, "images at most (0: no limit)")->capture_default_str();
-  tool.app.add_option("--plateau", opt.plateau, "stop when the total error falls by less than this fraction ...")
+  tool.app
+      .add_option("--plateau", opt.plateau,
+                  "stop when the field's estimated relative error (errors.json) falls by less than this fraction ...")
       ->capture_default_str();
   tool.app.add_option("--patience", opt.patience, "... in this many iterations in a row")->capture_default_str();
   tool.app
@@ -117,15 +119,16 @@ int main(int argc, char** argv) {
                      config.dump().c_str());
       inputs.push_back(cache_path);
     }
-    // The previous iteration's total error, for the plateau rule: recorded in this set by the refine-next that made it.
-    double prev_total = -1;
+    // The previous iteration's estimated error, for the plateau rule: recorded in this set by the refine-next that
+    // made it (a set an older build made records none: the count starts again).
+    double prev_estimate = -1;
     int prev_plateau = 0;
-    if (set_doc.contains("refinement")) {
-      prev_total = set_doc["refinement"]["total_error"].get<double>();
+    if (set_doc.contains("refinement") && set_doc["refinement"].contains("estimated_relative_error")) {
+      prev_estimate = set_doc["refinement"]["estimated_relative_error"].get<double>();
       prev_plateau = set_doc["refinement"]["plateau_count"].get<int>();
     }
     const rf::RefineResult r =
-        rf::with_file(set_path, [&] { return rf::refine(set, tri, opt, cache, inner, prev_total, prev_plateau); });
+        rf::with_file(set_path, [&] { return rf::refine(set, tri, opt, cache, inner, prev_estimate, prev_plateau); });
     rf::json errors = rf::errors_to_json(r, tri, opt.measure);
     errors["set"] = set_path, errors["triangulation"] = tri_path, errors["iteration"] = set.iteration;
     errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
@@ -137,6 +140,7 @@ int main(int argc, char** argv) {
     rf::json next = rf::set_to_json(r.next);
     next["refinement"] = {{"error", rf::error_measure_name(opt.measure)},
                           {"total_error", r.total_error},
+                          {"estimated_relative_error", r.estimate},
                           {"plateau_count", r.plateau_count}};
     if (!light_path.empty())
       next["refinement"]["light"] = {
