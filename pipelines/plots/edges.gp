@@ -21,7 +21,13 @@ do for [k in kernels] {
   set label sprintf("%s d10%% %.2f°", k, d10) at d10, graph (0.62 - 0.05 * i) right offset -0.5, 0 font ",9"
   set label sprintf("%s d50%% %.2f°", k, d50) at d50, graph (0.40 - 0.05 * i) left offset 0.5, 0 font ",9"
 }
-plot sprintf("%s/%s-edges.dat", dir, ref) using 1:2 with lines lw 2 lc rgb "#1f77b4" title "dense reference", \
-     for [n in names] sprintf("%s/%s-edges.dat", dir, n) using 1:2 with lines lw 2 title n, \
-     for [n in wides] sprintf("%s/%s-edges.dat", dir, n) using ($3 > 0 ? $1 : 1/0):2 with points pt 6 ps 0.5 \
-       lc rgb "black" title sprintf("%s: an end re-recorded wide", n)
+# (a plot's iteration over no words still runs once, so the wide ends are drawn only when a run has them)
+if (words(wides) == 0) {
+  plot sprintf("%s/%s-edges.dat", dir, ref) using 1:2 with lines lw 2 lc rgb "#1f77b4" title "dense reference", \
+       for [n in names] sprintf("%s/%s-edges.dat", dir, n) using 1:2 with lines lw 2 title n
+} else {
+  plot sprintf("%s/%s-edges.dat", dir, ref) using 1:2 with lines lw 2 lc rgb "#1f77b4" title "dense reference", \
+       for [n in names] sprintf("%s/%s-edges.dat", dir, n) using 1:2 with lines lw 2 title n, \
+       for [n in wides] sprintf("%s/%s-edges.dat", dir, n) using ($3 > 0 ? $1 : 1/0):2 with points pt 6 ps 0.5 \
+         lc rgb "black" title sprintf("%s: an end re-recorded wide", n)
+}
