@@ -39,6 +39,14 @@ setup() { cd "$BATS_FILE_TMPDIR"; }
   close "$(cut -d' ' -f2 s/report/data/adaptive-two-level-curve.dat)" "$(jq .total_sse s/adaptive/report/eval/two-level.json)" 1e-12
   # more images, less error: the adaptive field improves on its start set
   awk 'NR == 1 {a = $2} END {exit !($2 < a)}' s/report/data/adaptive-curve.dat
+  # the dashed curve: each iteration's own estimate on the total SSE's scale; none for the last (not analysed) or fixed
+  for j in 0 1; do
+    e=s/adaptive/report/eval/00$j.json
+    close "$(sed -n "$((j + 1))p" s/report/data/adaptive-curve.dat | cut -d' ' -f4)" \
+      "$(jq -n --slurpfile v $e --slurpfile r s/adaptive/iter/00$j/errors.json '$r[0].estimated_relative_error * $v[0].total_sse / $v[0].relative_sse')" 1e-12
+  done
+  [ "$(tail -1 s/report/data/adaptive-curve.dat | cut -d' ' -f4)" = "?" ]
+  [ "$(cut -d' ' -f4 s/report/data/fixed-curve.dat)" = "?" ]
 }
 
 @test "report: Fig. 15 edges: Euler's count for a triangulated disc, sorted, wide ends from the two-level set" {

@@ -1,7 +1,8 @@
 # Fig. 7: total squared error against the dense reference, against the number of images: one curve per run (an
 # adaptive run: one point per iteration; a fixed run and a two-level field: one point each, a two-level field at
-# the images it took: n + the p re-recorded wide).
-#   gnuplot -e "names='adaptive fixed'; dir='report/data'; out='x.png'" curve.gp   (dir/NAME-curve.dat: images sse rel)
+# the images it took: n + the p re-recorded wide). Dashed, for an adaptive run: the total SSE its own images estimate
+# at each iteration (refine-next's estimated_relative_error on the same scale), no reference needed.
+#   gnuplot -e "names='adaptive fixed'; dir='report/data'; out='x.png'" curve.gp   (dir/NAME-curve.dat: images sse rel est)
 set output out
 set title "total squared error against the dense reference"
 set xlabel "images"
@@ -9,4 +10,8 @@ set ylabel "total SSE"
 set logscale y
 set grid
 set key top right
-plot for [n in names] sprintf("%s/%s-curve.dat", dir, n) using 1:2 with linespoints pt 7 lw 2 title n
+set datafile missing "?"
+plot for [i = 1:words(names)] sprintf("%s/%s-curve.dat", dir, word(names, i)) using 1:2 with linespoints pt 7 lw 2 lc i \
+       title word(names, i), \
+     for [i = 1:words(names)] sprintf("%s/%s-curve.dat", dir, word(names, i)) using 1:4 with lines dt 2 lw 1 lc i \
+       title sprintf("%s, estimated from its own images", word(names, i))
