@@ -157,21 +157,16 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   // is compared with the field's mean image energy, so that dark images (grazing light on a diffuse surface) with
   // tiny absolute errors count as done.
   const double mean_norm2 = n > 0 ? r.total_norm2 / n : 0;
+  // and the field's estimated relative error: each direction weighted by a third of its triangles' solid angle
+  std::vector<double> share(n, 0.0);
   for (int t = 0; t < nt; ++t) {
     double e = 0, s = 0;
     for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
     if (loo) s = 3 * mean_norm2;
     r.tri_relative[t] = s > 0 ? e / s : 0;
-    const double omega =
-        !opt.light.empty() ? opt.light[t]
-                           : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
-    r.tri_error[t] = e * std::pow(omega, area_power);
-  }
-  // The field's estimated relative error: each direction weighted by a third of its triangles' solid angle.
-  std::vector<double> share(n, 0.0);
-  for (int t = 0; t < nt; ++t) {
-    const double w = solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]) / 3;
-    for (int v : tri.tris[t]) share[v] += w;
+    const double area = solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
+    for (int v : tri.tris[t]) share[v] += area / 3;
+    r.tri_error[t] = e * std::pow(!opt.light.empty() ? opt.light[t] : area, area_power);
   }
   double weighted_error = 0, weighted_norm2 = 0;
   for (int i = 0; i < n; ++i) weighted_error += r.error[i] * share[i], weighted_norm2 += r.norm2[i] * share[i];
