@@ -172,17 +172,21 @@ for round in 1 2; do
     ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/r.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
         -m "$m" --cache iter/$pj/inner.json --analysis-cache cache/analysis --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" --stats "$T/st.json" )
     /usr/bin/time -f '%e %U %S' -o "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
+    # the floor: the same iteration again with every pair it needs cached (its own inner products): no pixel is read,
+    # what is left is the manifests (read, validated, written) and the analysis
+    ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/f.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
+        -m "$m" --cache "$T/i.json" --analysis-cache cache/analysis --errors "$T/e2.json" --inner "$T/i2.json" -o "$T/s2.json" )
     # the anchor, in the same round: OpenEXR alone decoding the iteration's new images (their ids are consecutive)
     first=$(jq --argjson j "$j" '[.directions[] | select(.iteration == $j) | .id] | min' "$A/iter/$jj/set.json")
     /usr/bin/time -f '%e %U %S' -o "$T/x.time" "$ROOT/build/bench-exr-read" "$A/images" "$first" "$m" 1 >/dev/null
-    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions) \(.images_from_cache)"' "$T/st.json") $(cat "$T/x.time")" >> "$W/speed.txt.$round"
+    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions) \(.images_from_cache)"' "$T/st.json") $(cat "$T/x.time") $(cat "$T/f.time")" >> "$W/speed.txt.$round"
     rm -rf "$T"
   done
 done
 for j in 1 $((iters - 1)); do
-  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12 }
-    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall); anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image, ratio %.2f\n",
-          j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m), m, 1000 * x / k / m, c / x }' "$W/speed.txt.1" "$W/speed.txt.2"
+  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; f += $17 + $18; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12 }
+    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall); anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image, ratio %.2f; floor, the same run with every pair cached (no pixel read): %.1f ms CPU per new image\n",
+          j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m), m, 1000 * x / k / m, c / x, 1000 * f / k / m }' "$W/speed.txt.1" "$W/speed.txt.2"
 done
 rm -f "$W/speed.txt.1" "$W/speed.txt.2"
 echo "CSV: $CSV"
