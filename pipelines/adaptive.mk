@@ -19,7 +19,8 @@ BUDGET ?= 0
 # with 1.03-1.06x the error it has at 1024, the bottle and the figure, still improving, never before 1024 (docs/results.md).
 # Not for LIGHT_AWARE=1 (off by default there): the estimate is the generic field's, and on bench-light-aware's sessions
 # it would have stopped the bottle's sunset session at 288 images, where the relit error still falls 39x to 1024.
-PLATEAU ?= $(if $(filter 1,$(LIGHT_AWARE)),0,0.005)
+PLATEAU_DEFAULT := 0.005
+PLATEAU ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(PLATEAU_DEFAULT))
 PATIENCE ?= 5
 # how refine-next ranks the triangles: loo-area2 | loo-area | loo (leave-one-out) | projection (the paper's Eq. 7)
 ERROR_MEASURE ?= loo-area2

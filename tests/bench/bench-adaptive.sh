@@ -128,18 +128,18 @@ for scene in $SCENES; do
   done
   # When to stop: where adaptive.mk's default plateau rule (PLATEAU, PATIENCE) would have stopped each session (they run
   # to 1024 with it off), from the estimate each iteration's errors.json records, and the point-light error there
-  pl=$(awk '$1 == "PLATEAU" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")
+  pl=$(awk '$1 == "PLATEAU_DEFAULT" && $2 == ":=" { print $3 }' "$ROOT/pipelines/adaptive.mk")
   pa=$(awk '$1 == "PATIENCE" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")
   line="  when to stop (PLATEAU=$pl, PATIENCE=$pa, the pipeline's defaults), the estimate / the held-out error over the iterations from 192 images:"
   for seed in $SEEDS; do
     A=$W/adaptive-$scene-$RES-$seed
-    read -r stop ratios <<<"$(jq -n -r --argjson p "$pl" --argjson k "$pa" '[inputs | [(.directions | length), .estimated_relative_error]]
+    stop="$(jq -n -r --argjson p "$pl" --argjson k "$pa" '[inputs | [(.directions | length), .estimated_relative_error]]
       | . as $e | reduce range(1; length) as $j ({c: 0, stop: null};
           if .stop then . else (if ($e[$j - 1][1] - $e[$j][1]) / $e[$j - 1][1] < $p then .c + 1 else 0 end) as $c
           | {c: $c, stop: (if $c >= $k then $e[$j][0] else null end)} end) | "\(.stop // "none")"' "$A"/iter/*/errors.json)"
     at=$(awk -F, -v sc="$scene" -v sd="$seed" -v n="$stop" '$1 == "adaptive" && $2 == sc && $3 == sd && $4 == n { print $5 }' "$CSV")
     last=$(awk -F, -v sc="$scene" -v sd="$seed" '$1 == "adaptive" && $2 == sc && $3 == sd && $4 == 1024 { print $5 }' "$CSV")
-    est=$(for f in "$A"/iter/*/errors.json; do jq -r '"\(.directions | length) \(.estimated_relative_error)"' "$f"; done \
+    est=$(jq -r '"\(.directions | length) \(.estimated_relative_error)"' "$A"/iter/*/errors.json \
       | awk -F'[ ,]' -v sc="$scene" -v sd="$seed" -v csv="$CSV" 'BEGIN { while ((getline l < csv) > 0) { split(l, f, ","); if (f[1] == "adaptive" && f[2] == sc && f[3] == sd) t[f[4]] = f[5] } }
         $1 >= 192 && t[$1] > 0 { r = $2 / t[$1]; if (k == 0 || r < lo) lo = r; if (k == 0 || r > hi) hi = r; k++ } END { printf "%.2f-%.2f", lo, hi }')
     if [ "$stop" = none ]; then line="$line seed $seed: no stop before 1024 (estimate/error $est);"
