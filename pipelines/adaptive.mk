@@ -16,11 +16,10 @@ TOLERANCE ?= 0.005
 BUDGET ?= 0
 # stop when the field's estimated relative error (refine-next's, from its own images) fell by less than 0.5% in each
 # of 5 iterations in a row: measured on bench-adaptive's 9 sessions (TOLERANCE=0), the board stops at 560-640 images
-# with 1.03-1.06x the error it has at 1024, the bottle and the figure, still improving, never before 1024 (docs/results.md).
-# Not for LIGHT_AWARE=1 (off by default there): the estimate is the generic field's, and on bench-light-aware's sessions
-# it would have stopped the bottle's sunset session at 288 images, where the relit error still falls 39x to 1024.
-PLATEAU_DEFAULT := 0.005
-PLATEAU ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(PLATEAU_DEFAULT))
+# with 1.03-1.06x the error it has at 1024, the bottle and the figure, still improving, never before 1024; with
+# LIGHT_AWARE=1 the estimate is weighted by the target light, and on bench-light-aware's 27 sessions 14 stop, at 288-1008
+# images with at most 1.18x the relit error they have at 1024 (docs/results.md).
+PLATEAU ?= 0.005
 PATIENCE ?= 5
 # how refine-next ranks the triangles: loo-area2 | loo-area | loo (leave-one-out) | projection (the paper's Eq. 7)
 ERROR_MEASURE ?= loo-area2
@@ -92,7 +91,7 @@ $(FINAL_TRI): $(FINAL_SET)
 
 summary: all
 	@jq -r '"adaptive   \(.directions | length) directions after \(.iteration) iterations from \([.directions[] | select(.iteration == 0)] | length)" + (if .stopped then ", stopped: \(.stopped)" else "" end)' $(FINAL_SET)
-	@jq -r '.iteration as $$j | if .refinement.estimated_relative_error then "estimate   relative error \(.refinement.estimated_relative_error * 1e5 | round / 1e5), estimated from its own images (no reference) over the \([.directions[] | select(.iteration < $$j)] | length) directions before the last iteration; PLATEAU reads it" else empty end' $(FINAL_SET)
+	@jq -r '.iteration as $$j | if .refinement.estimated_relative_error then "estimate   relative error \(.refinement.estimated_relative_error * 1e5 | round / 1e5), estimated from its own images (no reference) over the \([.directions[] | select(.iteration < $$j)] | length) directions before the last iteration; PLATEAU reads it" + (if .refinement.light then " (each direction weighted by the square of its share of the target light: the error where the light is, not the relit error)" else "" end) else empty end' $(FINAL_SET)
 	$(scheme_summary)
 	@jq -r '"error      $(EVAL_WHAT): total SSE \(.total_sse * 1000 | round / 1000), relative \(.relative_sse * 1e5 | round / 1e5)"' $(EVAL)
 	@echo "files      $(FINAL_SET) (and iter/*/errors.json: the choices of every iteration)"

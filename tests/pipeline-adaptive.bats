@@ -79,10 +79,10 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   # lit only in columns 16-31 of 64: phi from 0 to 90 degrees (latlong, phi = 180 - 360 (x + 0.5) / 64)
   make-test-exr quarter.exr 64 32 columns 16 32
   adaptive SESSION=l N0=48 ITERATIONS=2 M=8 TOLERANCE=0 MAP="$PWD/quarter.exr" LIGHT_AWARE=1 >/dev/null 2>&1
-  # the plateau rule reads the generic field's estimate: off by default for a light-aware session, on otherwise
-  jq -e '.parameters.LIGHT_AWARE == "1" and .parameters.PLATEAU == "0"' l/session.json
-  adaptive SESSION=g N0=48 ITERATIONS=0 TOLERANCE=0 >/dev/null 2>&1
-  jq -e '.parameters.LIGHT_AWARE == "0" and .parameters.PLATEAU == "0.005" and .parameters.PATIENCE == "5"' g/session.json
+  # the plateau rule is on by default for a light-aware session too: its estimate is weighted by the target light
+  jq -e '.parameters.LIGHT_AWARE == "1" and .parameters.PLATEAU == "0.005" and .parameters.PATIENCE == "5"' l/session.json
+  jq -n -e --slurpfile e l/iter/001/errors.json --slurpfile s l/iter/002/set.json \
+    '$e[0].estimated_relative_error > 0 and $s[0].refinement.estimated_relative_error == $e[0].estimated_relative_error'
   jq -e '.refinement.light.file | endswith("quarter.exr")' l/iter/002/set.json
   # every inserted direction within 20 degrees of the lit sector (circumcentres of triangles across its edges)
   jq -e '[.directions[] | select(.iteration > 0) | .phi_rad * 57.29577951308232] | length == 16 and

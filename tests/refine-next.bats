@@ -85,6 +85,19 @@ setup() {
   # without the light the same iteration does not keep to that sector (so the checks above can fail)
   refine-next set.json --tri tri.json -m 8 -o ln.json --errors eln.json
   if inside eln.json 0 90; then false; fi
+  # the estimate weighs each direction by the square of its share of the light, L_i = a third of its triangles' light
+  # energies (each triangle's error is its corners' sum times its energy squared, so errors.json gives the energy):
+  # sum(e_i L_i^2) / sum(|I_i|^2 L_i^2), only the lit sector's directions counting; the generic estimate differs
+  jq -n -e --slurpfile l elq.json --slurpfile g eln.json '
+    ($l[0].directions | map({(.id | tostring): .}) | add) as $d
+    | ([$l[0].triangles[] | ([.ids[] | $d[tostring].error] | add) as $c
+        | (if $c > 0 then (.error / $c | sqrt) / 3 else 0 end) as $w | .ids[] | {id: tostring, w: $w}]
+       | group_by(.id) | map({(.[0].id): (map(.w) | add)}) | add) as $L
+    | (([$l[0].directions[] | .error * $L[.id | tostring] * $L[.id | tostring]] | add)
+       / ([$l[0].directions[] | .norm2 * $L[.id | tostring] * $L[.id | tostring]] | add)) as $want
+    | ([$L[] | select(. == 0)] | length) > 0 and $want > 0
+      and (($l[0].estimated_relative_error - $want) | fabs) <= 1e-9 * $want
+      and (($g[0].estimated_relative_error - $want) | fabs) > 0.01 * $want'
   run --separate-stderr refine-next set.json --tri tri.json --error loo --light quarter.exr -o x.json --errors ex.json
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"give --error loo-area2"* ]]

@@ -157,7 +157,8 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   // is compared with the field's mean image energy, so that dark images (grazing light on a diffuse surface) with
   // tiny absolute errors count as done.
   const double mean_norm2 = n > 0 ? r.total_norm2 / n : 0;
-  // and the field's estimated relative error: each direction weighted by a third of its triangles' solid angle
+  // and the field's estimated relative error: each direction weighted by a third of its triangles' solid angle (with
+  // a target light, by the square of a third of the light's energy over them: what the light-aware ranking weighs)
   std::vector<double> share(n, 0.0);
   for (int t = 0; t < nt; ++t) {
     double e = 0, s = 0;
@@ -165,11 +166,16 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     if (loo) s = 3 * mean_norm2;
     r.tri_relative[t] = s > 0 ? e / s : 0;
     const double area = solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
-    for (int v : tri.tris[t]) share[v] += area / 3;
-    r.tri_error[t] = e * std::pow(!opt.light.empty() ? opt.light[t] : area, area_power);
+    const double weight = !opt.light.empty() ? opt.light[t] : area;
+    for (int v : tri.tris[t]) share[v] += weight / 3;
+    r.tri_error[t] = e * std::pow(weight, area_power);
   }
+  const int share_power = opt.light.empty() ? 1 : 2;
   double weighted_error = 0, weighted_norm2 = 0;
-  for (int i = 0; i < n; ++i) weighted_error += r.error[i] * share[i], weighted_norm2 += r.norm2[i] * share[i];
+  for (int i = 0; i < n; ++i) {
+    const double w = std::pow(share[i], share_power);
+    weighted_error += r.error[i] * w, weighted_norm2 += r.norm2[i] * w;
+  }
   r.estimate = weighted_norm2 > 0 ? weighted_error / weighted_norm2 : 0;
 
   // 5. Stopping rules that need no insertion.

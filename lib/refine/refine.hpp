@@ -76,6 +76,10 @@ struct RefineResult {
   // weighted by its share of the solid angle (a third of its triangles'), sum(e_i A_i) / sum(|I_i|^2 A_i). With
   // leave-one-out it tracks the point-light relative SSE against held-out references at 1.3-7.7x (median 3.5) and
   // falls with it (bench-adaptive); the plateau rule reads it. The total error grows with the count of directions.
+  // With a target light (light non-empty) each direction is weighted by the square of its share of the light's energy
+  // (a third of its triangles'), sum(e_i L_i^2) / sum(|I_i|^2 L_i^2), as the light-aware ranking weighs triangles: the
+  // relative error where the light is, which bench-light-aware's plateau lines measure against the relit error; it is
+  // not the relit error itself (that is 19-829x smaller there: the errors of neighbouring directions cancel in a sum).
   double estimate = 0;
   std::string stop;  // empty: go on
   int plateau_count = 0;

@@ -28,6 +28,7 @@ ROTS="0 45 90 135 180 225 270 315"
 ENVMAPS=$ROOT/tests/data/envmaps
 mkdir -p "$OUT" "$W"
 . "$ROOT/tests/bench/relit-truth.sh"
+. "$ROOT/tests/bench/plateau.sh"
 CSV=$OUT/adaptive.csv
 echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean,point_median" > "$CSV"
 
@@ -128,15 +129,11 @@ for scene in $SCENES; do
   done
   # When to stop: where adaptive.mk's default plateau rule (PLATEAU, PATIENCE) would have stopped each session (they run
   # to 1024 with it off), from the estimate each iteration's errors.json records, and the point-light error there
-  pl=$(awk '$1 == "PLATEAU_DEFAULT" && $2 == ":=" { print $3 }' "$ROOT/pipelines/adaptive.mk")
-  pa=$(awk '$1 == "PATIENCE" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")
+  read -r pl pa <<<"$(plateau_defaults)"
   line="  when to stop (PLATEAU=$pl, PATIENCE=$pa, the pipeline's defaults), the estimate / the held-out error over the iterations from 192 images:"
   for seed in $SEEDS; do
     A=$W/adaptive-$scene-$RES-$seed
-    stop="$(jq -n -r --argjson p "$pl" --argjson k "$pa" '[inputs | [(.directions | length), .estimated_relative_error]]
-      | . as $e | reduce range(1; length) as $j ({c: 0, stop: null};
-          if .stop then . else (if ($e[$j - 1][1] - $e[$j][1]) / $e[$j - 1][1] < $p then .c + 1 else 0 end) as $c
-          | {c: $c, stop: (if $c >= $k then $e[$j][0] else null end)} end) | "\(.stop // "none")"' "$A"/iter/*/errors.json)"
+    stop=$(plateau_stop "$pl" "$pa" "$A"/iter/*/errors.json)
     at=$(awk -F, -v sc="$scene" -v sd="$seed" -v n="$stop" '$1 == "adaptive" && $2 == sc && $3 == sd && $4 == n { print $5 }' "$CSV")
     last=$(awk -F, -v sc="$scene" -v sd="$seed" '$1 == "adaptive" && $2 == sc && $3 == sd && $4 == 1024 { print $5 }' "$CSV")
     est=$(jq -r '"\(.directions | length) \(.estimated_relative_error)"' "$A"/iter/*/errors.json \

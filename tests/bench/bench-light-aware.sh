@@ -25,7 +25,9 @@ in_light() {  # scene map tri images -> relative SSE against the dense reference
   "$B/sse-eval" --render "$X/r.exr" --against "$W/ref-$1-$RES/env/env-$2-0.exr" | jq .relative_sse
   rm -rf "$X"
 }
+. "$ROOT/tests/bench/plateau.sh"
 stats() { awk '{ s += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%.3g [%.3g, %.3g]", s / NR, lo, hi }'; }
+read -r pl pa <<<"$(plateau_defaults)"
 for scene in $SCENES; do
   [ -e "$W/ref-$scene-$RES/done" ] || { echo "bench-light-aware: $W/ref-$scene-$RES: no reference; run make bench-adaptive first" >&2; exit 1; }
   for map in $MAPS; do
@@ -45,6 +47,12 @@ for scene in $SCENES; do
         [ -s "$A/iter/$j/tri.json" ] || "$B/triangulate" "$A/iter/$j/set.json" -o "$A/iter/$j/tri.json"
         echo "light-aware,$scene,$map,$seed,$(jq '.directions | length' "$A/iter/$j/set.json"),$(in_light "$scene" "$map" "$A/iter/$j/tri.json" "$A/images"),$secs" >> "$CSV"
       done
+      # where the default plateau rule would have stopped it (the session ran with it off), and its relit error there
+      stop=$(plateau_stop "$pl" "$pa" "$A"/iter/*/errors.json)
+      for d in "$A"/iter/*/; do
+        [ "$stop" != none ] && [ "$(jq '.directions | length' "$d/set.json")" = "$stop" ] || continue
+        echo "stop,$scene,$map,$seed,$stop,$(in_light "$scene" "$map" "$d/tri.json" "$A/images"),$secs" >> "$CSV"
+      done
     done
   done
   echo "# $scene, ${RES}x$RES, narrow: relative SSE in each map (unrotated), mean [min, max] over seeds: $SEEDS"
@@ -58,6 +66,18 @@ for scene in $SCENES; do
         "$(paste <(echo "$a" | awk '{ s += $1 } END { print s / NR }') <(echo "$f" | awk '{ s += $1 } END { print s / NR }') | awk '{ print $1 / $2 }')" \
         "$(stats <<<"$t")"
     done
+  done
+  # when to stop: the plateau rule on the estimate weighted by the target light (refine-next --light)
+  echo "  when to stop (PLATEAU=$pl, PATIENCE=$pa, the pipeline's defaults), relit error at the stop / at 1024 images:"
+  for map in $MAPS; do
+    line="    $map:"
+    for seed in $SEEDS; do
+      at=$(awk -F, -v s="$scene" -v m="$map" -v d="$seed" '$1 == "stop" && $2 == s && $3 == m && $4 == d { print $5, $6 }' "$CSV")
+      last=$(awk -F, -v s="$scene" -v m="$map" -v d="$seed" '$1 == "light-aware" && $2 == s && $3 == m && $4 == d && $5 == 1024 { print $6 }' "$CSV")
+      if [ -z "$at" ]; then line="$line seed $seed: no stop before 1024;"
+      else line="$line seed $seed: at ${at%% *} images, $(awk -v a="${at#* }" -v b="$last" 'BEGIN { printf "%.2f", a / b }')x;"; fi
+    done
+    echo "$line"
   done
 done
 echo "CSV: $CSV"
