@@ -79,7 +79,8 @@ struct RefineResult {
   // With a target light (light non-empty) each direction is weighted by the square of its share of the light's energy
   // (a third of its triangles'), sum(e_i L_i^2) / sum(|I_i|^2 L_i^2), as the light-aware ranking weighs triangles: the
   // relative error where the light is, which bench-light-aware's plateau lines measure against the relit error; it is
-  // not the relit error itself (that is 19-829x smaller there: the errors of neighbouring directions cancel in a sum).
+  // not the relit error itself (that is 8-2100x smaller at 256 and 512 images, median 99: errors of both signs cancel
+  // in a relit sum).
   double estimate = 0;
   std::string stop;  // empty: go on
   int plateau_count = 0;

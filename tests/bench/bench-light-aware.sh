@@ -15,6 +15,7 @@ MAPS=${MAPS:-city studio sunset}
 SEEDS=${SEEDS:-1 2 3}
 NS="256 512 1024"
 ENVMAPS=$ROOT/tests/data/envmaps
+mkdir -p "$OUT"
 CSV=$OUT/light-aware.csv
 echo "method,scene,map,seed,n,env_relative_sse,session_s" > "$CSV"
 in_light() {  # scene map tri images -> relative SSE against the dense reference relit in the map
