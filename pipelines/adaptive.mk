@@ -18,7 +18,7 @@ BUDGET ?= 0
 # of 5 iterations in a row: measured on bench-adaptive's 9 sessions (TOLERANCE=0), the board stops at 560-640 images
 # with 1.03-1.06x the error it has at 1024, the bottle and the figure, still improving, never before 1024; with
 # LIGHT_AWARE=1 the estimate is weighted by the target light, and on bench-light-aware's 27 sessions 14 stop, at 288-1008
-# images with at most 1.18x the relit error they have at 1024 (docs/results.md).
+# images with at most 1.13x the relit error they have at 1024 (docs/results.md).
 PLATEAU ?= 0.005
 PATIENCE ?= 5
 # how refine-next ranks the triangles: loo-area2 | loo-area | loo (leave-one-out) | projection (the paper's Eq. 7)
