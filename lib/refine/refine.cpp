@@ -165,8 +165,9 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
     if (loo) s = 3 * mean_norm2;
     r.tri_relative[t] = s > 0 ? e / s : 0;
-    const double area = solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
-    const double weight = !opt.light.empty() ? opt.light[t] : area;
+    const double weight =
+        !opt.light.empty() ? opt.light[t]
+                           : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
     for (int v : tri.tris[t]) share[v] += weight / 3;
     r.tri_error[t] = e * std::pow(weight, area_power);
   }
