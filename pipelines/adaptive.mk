@@ -21,12 +21,14 @@ BUDGET ?= 0
 # images with at most 1.13x the relit error they have at 1024 (docs/results.md).
 PLATEAU ?= 0.005
 PATIENCE ?= 5
-# how refine-next ranks the triangles: loo-area2 | loo-area | loo (leave-one-out) | projection (the paper's Eq. 7)
+# how refine-next ranks the triangles: loo-area2 | loo-fit (fitted to what the session's insertions found) | loo-area | loo (leave-one-out) | projection (Eq. 7)
 ERROR_MEASURE ?= loo-area2
 # LIGHT_AWARE=1: refine for the target light (MAP turned by ROTATE_DEG): loo-area2 with the light's energy over each
 # triangle in place of its solid angle (refine-next --light)
 LIGHT_AWARE ?= 0
 refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(abspath $(MAP)) --light-rotate-deg $(ROTATE_DEG))
+# ERROR_MEASURE=loo-fit: each iteration after the first reads the previous one's errors.json (the model's rows)
+refine_history = $(if $(filter loo-fit,$(ERROR_MEASURE)),$(if $(filter -01,$(1)),,$(2)iter/$(1)/errors.json))
 # Iteration numbers and their three-digit names from two shells for the whole session, not one per iteration (a
 # finished session's make answers at once): NAMES is -01 000 001 ... so that word k of NAMES, CUR and NEXT is the
 # name of iteration k - 2, k - 1 and k.
@@ -71,11 +73,11 @@ $(SESSION)/iter/$(2)/capture.json: $(SESSION)/iter/$(2)/set.json $(CAPTURE_NEEDS
 $(SESSION)/iter/$(2)/tri.json: $(SESSION)/iter/$(2)/set.json
 	$$(step) $(BIN)/triangulate iter/$(2)/set.json -o iter/$(2)/tri.json
 
-$(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json $(POOL)
+$(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json $(POOL) $(call refine_history,$(3),$(SESSION)/)
 	@mkdir -p $(SESSION)/iter/$(4) $(SESSION)/cache/stats
 	$(RF_ROOT)/pipelines/step $(SESSION) iter/$(4)/set.json $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
 	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) $(POOL_FLAG) --scheme $(REFINE_SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
-	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(3)/inner.json \
+	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(3)/inner.json $(if $(call refine_history,$(3)),--history $(call refine_history,$(3))) \
 	  --errors iter/$(2)/errors.json --inner iter/$(2)/inner.json -o iter/$(4)/set.json --stats cache/stats/$(2).json
 endef
 # iteration(number j, its name, the name of j - 1, of j + 1)

@@ -59,6 +59,31 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   done
 }
 
+@test "adaptive.mk ERROR_MEASURE=loo-fit: each iteration reads the one before; deleted or killed, it ends byte-identical" {
+  adaptive SESSION=f N0=32 ITERATIONS=5 M=4 TOLERANCE=0 ERROR_MEASURE=loo-fit >/dev/null 2>&1
+  # iteration 0 has no history; each later one names the previous errors.json, whose rows it carries on (4 per
+  # iteration), and from three iterations' insertions (12 rows) a model ranks the triangles
+  jq -e '.command | test("--history") | not' f/log/iter/001/set.json.json
+  for j in 1 2 3 4; do
+    jq -e --arg p "$(printf 'iter/%03d/errors.json' $((j - 1)))" '.command | contains("--history " + $p)' "f/log/iter/$(printf %03d $((j + 1)))/set.json.json"
+    jq -e --argjson j "$j" '(.fit.rows | length) == 4 * $j' "f/iter/$(printf %03d "$j")/errors.json"
+  done
+  jq -e '.fit.coefficients == null' f/iter/002/errors.json
+  jq -e '.fit.coefficients | length == 4' f/iter/003/errors.json f/iter/004/errors.json
+  jq -e '.refinement.error == "loo-fit"' f/iter/005/set.json
+  md5sum f/iter/*/set.json f/iter/*/errors.json f/iter/*/inner.json f/eval/*.json > sums
+  rm f/iter/002/errors.json
+  adaptive SESSION=f N0=32 ITERATIONS=5 M=4 TOLERANCE=0 ERROR_MEASURE=loo-fit >/dev/null 2>&1
+  md5sum -c --quiet sums
+  for delay in 0.5 1.5; do
+    rm -rf k
+    (adaptive SESSION=k N0=32 ITERATIONS=5 M=4 TOLERANCE=0 ERROR_MEASURE=loo-fit >/dev/null 2>&1 &
+     pid=$!; sleep "$delay"; pkill -KILL -P "$pid" || true; kill -KILL "$pid" 2>/dev/null || true; wait) || true
+    adaptive SESSION=k N0=32 ITERATIONS=5 M=4 TOLERANCE=0 ERROR_MEASURE=loo-fit >/dev/null 2>&1
+    diff -r --exclude=rig.lock --exclude=log --exclude=cache k f
+  done
+}
+
 @test "adaptive.mk: make -j2 gives the same session" {
   adaptive SESSION=a N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
   adaptive -j2 SESSION=b N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1

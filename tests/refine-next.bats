@@ -231,3 +231,58 @@ setup() {
   refine-next old.json --tri t1.json -m 8 --plateau 10 --patience 1 -o s3.json --errors e3.json
   jq -e '(has("stopped") | not) and (.directions | length) == 80' s3.json
 }
+
+@test "refine-next --error loo-fit: a model fitted to the errors the session's insertions found ranks the triangles" {
+  # the solid angle of each triangle of tri.json, by id triple (Van Oosterom and Strackee, as above)
+  omega='(.vertices | map({(.id | tostring): .dir}) | add) as $d
+    | [.triangles[] | (.ids | map($d[tostring])) as [$a, $b, $c]
+       | ($a[0] * ($b[1] * $c[2] - $b[2] * $c[1]) - $a[1] * ($b[0] * $c[2] - $b[2] * $c[0]) + $a[2] * ($b[0] * $c[1] - $b[1] * $c[0])) as $num
+       | (1 + ($a[0] * $b[0] + $a[1] * $b[1] + $a[2] * $b[2]) + ($b[0] * $c[0] + $b[1] * $c[1] + $b[2] * $c[2]) + ($c[0] * $a[0] + $c[1] * $a[1] + $c[2] * $a[2])) as $den
+       | {key: (.ids | map(tostring) | join(",")), value: (2 * atan2($num; $den))}] | from_entries'
+  # iteration 0: no history, so no model: the ranking is loo-area2's, and each insertion records its triangle's
+  # corner leave-one-out sum, solid angle and corner energy
+  refine-next set.json --tri tri.json -m 16 --error loo-fit -o s1.json --errors e0.json --inner i0.json
+  refine-next set.json --tri tri.json -m 16 --error loo-area2 -o a2.json --errors a2e.json
+  jq -e '.fit == {rows: [], coefficients: null}' e0.json
+  cmp <(jq '[.triangles, (.inserted | map(del(.features)))]' e0.json) <(jq '[.triangles, .inserted]' a2e.json)
+  jq -e --argjson om "$(jq "$omega" tri.json)" '(.directions | map({(.id | tostring): .}) | add) as $d
+    | all(.inserted[]; .triangle as $t | .features as [$l, $o, $e]
+        | ($l - ($t | map($d[tostring].error) | add) | fabs) <= 1e-12 * $l
+        and ($e - ($t | map($d[tostring].norm2) | add) | fabs) <= 1e-12 * $e
+        and ($o - $om[$t | map(tostring) | join(",")] | fabs) <= 1e-12 * $o)' e0.json
+  # after the first iteration the previous errors.json is needed, and must be this session's previous iteration
+  rig-render --scene bottle --set s1.json --out-dir images --width 24 --height 24
+  triangulate s1.json -o t1.json
+  run --separate-stderr refine-next s1.json --tri t1.json -m 16 --error loo-fit -o s2.json --errors e1.json
+  [ "$status" -ne 0 ]
+  [ "$stderr" = "refine-next: s1.json: is iteration 1; --error loo-fit needs --history, the previous iteration's errors.json" ]
+  run --separate-stderr refine-next s1.json --tri t1.json -m 16 --error loo-fit --history a2e.json -o s2.json --errors e1.json
+  [ "$status" -ne 0 ]
+  [[ "$stderr" == "refine-next: a2e.json: is not the loo-fit analysis of iteration 0 "* ]]
+  [ ! -e s2.json ] && [ ! -e e1.json ]
+  # iterations 1-3: each adds a row per earlier insertion, its features then and the error its direction has now
+  prev=e0.json
+  for k in 1 2 3; do
+    refine-next s$k.json --tri t$k.json -m 16 --error loo-fit --history $prev --cache i$((k - 1)).json -o s$((k + 1)).json --errors e$k.json --inner i$k.json
+    jq -e --slurpfile p $prev '(.directions | map({(.id | tostring): .error}) | add) as $now
+      | .fit.rows == $p[0].fit.rows + [$p[0].inserted[] | .features + [$now[.id | tostring]]]' e$k.json
+    rig-render --scene bottle --set s$((k + 1)).json --out-dir images --width 24 --height 24
+    triangulate s$((k + 1)).json -o t$((k + 1)).json
+    prev=e$k.json
+  done
+  jq -e '(.fit.rows | length) == 32 and .fit.coefficients == null' e2.json  # fewer than three iterations' insertions
+  # iteration 3: 48 rows, a model: slopes >= 0, and each triangle's error is exp(c0) loo^c1 Ω^c2 E^c3 Ω (1e-9)
+  jq -e '(.fit.rows | length) == 48 and (.fit.coefficients | length == 4 and all(.[1:][]; . >= 0))' e3.json
+  jq -e --argjson om "$(jq "$omega" t3.json)" '(.directions | map({(.id | tostring): .}) | add) as $d | .fit.coefficients as [$c0, $c1, $c2, $c3]
+    | all(.triangles[]; (.ids | map(tostring) | join(",")) as $k
+        | (.ids | map($d[tostring].error) | add) as $l | (.ids | map($d[tostring].norm2) | add) as $e
+        | (($c0 | exp) * pow($l; $c1) * pow($om[$k]; $c2) * pow($e; $c3) * $om[$k]) as $want
+        | (.error - $want | fabs) <= 1e-9 * $want)' e3.json
+  # and the fit is the least squares it says: on its rows it predicts log error better than loo-area2's model (slopes
+  # 1, 1, 0) with its best intercept, and no worse than the fit moved by 0.05 in any slope that stays >= 0
+  jq -e '.fit.coefficients as $c | [.fit.rows[] | select(all(.[]; . > 0)) | map(log)] as $r
+    | def sse($k): [$r[] | (.[3] - $k[0] - $k[1] * .[0] - $k[2] * .[1] - $k[3] * .[2]) | . * .] | add;
+      ([$r[] | .[3] - .[0] - .[1]] | add / length) as $b
+    | sse($c) < sse([$b, 1, 1, 0])
+      and all(range(1; 4) as $i | (-0.05, 0.05) as $s | $c | .[$i] += $s | select(.[$i] >= 0); sse($c) <= sse(.) + 1e-9)' e3.json
+}

@@ -34,7 +34,8 @@ ErrorMeasure parse_error_measure(const std::string& name) {
   if (name == "loo") return ErrorMeasure::loo;
   if (name == "loo-area") return ErrorMeasure::loo_area;
   if (name == "loo-area2") return ErrorMeasure::loo_area2;
-  throw Error("", "error", "is \"" + name + "\"; expected projection, loo, loo-area or loo-area2");
+  if (name == "loo-fit") return ErrorMeasure::loo_fit;
+  throw Error("", "error", "is \"" + name + "\"; expected projection, loo, loo-area, loo-area2 or loo-fit");
 }
 
 std::string error_measure_name(ErrorMeasure m) {
@@ -43,6 +44,7 @@ std::string error_measure_name(ErrorMeasure m) {
     case ErrorMeasure::loo: return "loo";
     case ErrorMeasure::loo_area: return "loo-area";
     case ErrorMeasure::loo_area2: return "loo-area2";
+    case ErrorMeasure::loo_fit: return "loo-fit";
   }
   return "";
 }
@@ -152,7 +154,10 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   // 4. Triangle error = the sum of its corners' errors (step 3), times its solid angle (or its square) when asked.
   const int nt = static_cast<int>(tri.tris.size());
   r.tri_error.resize(nt), r.tri_relative.resize(nt);
-  const int area_power = opt.measure == ErrorMeasure::loo_area ? 1 : opt.measure == ErrorMeasure::loo_area2 ? 2 : 0;
+  const bool fit = opt.measure == ErrorMeasure::loo_fit;
+  const int area_power = opt.measure == ErrorMeasure::loo_area           ? 1
+                         : opt.measure == ErrorMeasure::loo_area2 || fit ? 2
+                                                                         : 0;
   // Relative error (for the tolerance): Eq. 7's residual is a part of its corners' own energy; a leave-one-out error
   // is compared with the field's mean image energy, so that dark images (grazing light on a diffuse surface) with
   // tiny absolute errors count as done.
@@ -170,6 +175,32 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
                            : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
     for (int v : tri.tris[t]) share[v] += weight / 3;
     r.tri_error[t] = e * std::pow(weight, area_power);
+  }
+  // loo-fit: each insertion of the previous iteration found the error its new direction now has (its leave-one-out
+  // error: the field's error there before it was taken); with the earlier rows, the model ranks the triangles
+  std::vector<std::array<double, 3>> features;
+  if (fit) {
+    if (opt.history.is_object()) {
+      for (const auto& row : opt.history.value("fit", json::object()).value("rows", json::array()))
+        r.fit_rows.push_back({row[0].get<double>(), row[1].get<double>(), row[2].get<double>(), row[3].get<double>()});
+      std::map<int, int> index_of;
+      for (int i = 0; i < n; ++i) index_of[tri.ids[i]] = i;
+      for (const auto& ins : opt.history["inserted"]) {
+        const auto it = index_of.find(ins["id"].get<int>());
+        if (it == index_of.end() || !ins.contains("features")) continue;
+        const auto f = ins["features"].get<std::array<double, 3>>();
+        r.fit_rows.push_back({f[0], f[1], f[2], r.error[it->second]});
+      }
+    }
+    r.fit = fit_error_model(r.fit_rows, 3 * static_cast<size_t>(opt.m));
+    features.resize(nt);
+    for (int t = 0; t < nt; ++t) {
+      double e = 0, energy = 0;
+      for (int v : tri.tris[t]) e += r.error[v], energy += r.norm2[v];
+      features[t] = {e, solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]),
+                     energy};
+      if (r.fit) r.tri_error[t] = model_error(*r.fit, features[t][0], features[t][1], features[t][2]);
+    }
   }
   const int share_power = opt.light.empty() ? 1 : 2;
   double weighted_error = 0, weighted_norm2 = 0;
@@ -258,6 +289,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
       r.inserted.push_back({next_id++, opt.pool.dirs[best], ids_of(t), r.tri_error[t], radius, rank + 1,
                             "source direction " + std::to_string(opt.pool.source_ids[best]), opt.pool.source_ids[best],
                             asked});
+      if (fit) r.inserted.back().features = features[t];
       continue;
     }
     ++refinable;
@@ -288,6 +320,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     }
     if (!inside && note.empty()) note = "circumcentre outside its triangle";
     r.inserted.push_back({next_id++, c, ids_of(t), r.tri_error[t], radius, rank + 1, note});
+    if (fit) r.inserted.back().features = features[t];
   }
   r.next.source_ids.resize(set.ids.size(), -1);
   r.next.requested.resize(set.ids.size(), Vec3::Constant(NAN));
@@ -374,20 +407,27 @@ json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasur
            {"note", x.note}};
     if (x.source_id >= 0)  // from a pool: the source direction, and how far the circumcentre is
       e["source_id"] = x.source_id, e["circumcentre_angle_rad"] = angle_between(x.requested, x.dir);
+    if (measure == ErrorMeasure::loo_fit) e["features"] = x.features;
     ins.push_back(e);
   }
   for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});
-  return json{{"schema", schema_id("errors")},
-              {"error", error_measure_name(measure)},
-              {"directions", dirs},
-              {"triangles", tris},
-              {"inserted", ins},
-              {"skipped", skip},
-              {"total_error", r.total_error},
-              {"total_norm2", r.total_norm2},
-              {"estimated_relative_error", r.estimate},
-              {"plateau_count", r.plateau_count},
-              {"stop", r.stop.empty() ? json(nullptr) : json(r.stop)}};
+  json out{{"schema", schema_id("errors")},
+           {"error", error_measure_name(measure)},
+           {"directions", dirs},
+           {"triangles", tris},
+           {"inserted", ins},
+           {"skipped", skip},
+           {"total_error", r.total_error},
+           {"total_norm2", r.total_norm2},
+           {"estimated_relative_error", r.estimate},
+           {"plateau_count", r.plateau_count},
+           {"stop", r.stop.empty() ? json(nullptr) : json(r.stop)}};
+  if (measure == ErrorMeasure::loo_fit) {
+    json rows = json::array();
+    for (const auto& x : r.fit_rows) rows.push_back({x.loo, x.solid_angle, x.energy, x.found});
+    out["fit"] = {{"rows", rows}, {"coefficients", r.fit ? json(*r.fit) : json(nullptr)}};
+  }
+  return out;
 }
 
 }  // namespace rf

@@ -9,6 +9,7 @@
 #include "field/field.hpp"
 #include "light/interpolation.hpp"
 #include "mesh/triangulation.hpp"
+#include "refine/error_model.hpp"
 #include "sphere/direction_set.hpp"
 
 namespace rf {
@@ -25,8 +26,9 @@ enum class ErrorMeasure {
   loo,         // leave-one-out: the interpolation's own prediction from the others (refine/leave_one_out.hpp)
   loo_area,    // leave-one-out, the corners' sum times the triangle's solid angle
   loo_area2,   // leave-one-out, the corners' sum times the square of the triangle's solid angle
+  loo_fit,     // leave-one-out, a triangle's error as fitted to the session's earlier insertions (error_model.hpp)
 };
-ErrorMeasure parse_error_measure(const std::string& name);  // projection, loo, loo-area, loo-area2
+ErrorMeasure parse_error_measure(const std::string& name);  // projection, loo, loo-area, loo-area2, loo-fit
 std::string error_measure_name(ErrorMeasure m);
 
 struct RefineOptions {
@@ -47,6 +49,8 @@ struct RefineOptions {
   // from this source. The pool's directions name their source_id (replay split).
   bool from_pool = false;
   DirectionSet pool;
+  // loo-fit: the previous iteration's errors.json (its fit rows and insertions); null: none (the first iteration)
+  json history;
   std::string images = "images";
   std::string analysis_cache;  // folder of the analysis cache (field/analysis_cache.hpp); "": none
   Roi roi;
@@ -62,6 +66,7 @@ struct Insertion {
   std::string note;
   int source_id = -1;                    // from a pool: the source direction taken ...
   Vec3 requested = Vec3::Constant(NAN);  // ... in place of this circumcentre
+  std::array<double, 3> features{};      // loo-fit: its triangle's corner leave-one-out sum, solid angle, energy
 };
 
 struct RefineResult {
@@ -70,6 +75,10 @@ struct RefineResult {
   std::vector<Lambda> predicted_by;             // leave-one-out: the weights that predicted each direction
   std::vector<double> tri_error, tri_relative;  // per triangle: the ranking error; corners' error / corners' norm2
   std::vector<Insertion> inserted;
+  // loo-fit: the rows the model was fitted to (the history's and its insertions' with the errors found now), and the
+  // model (none while there are fewer than three iterations' insertions: ranked as loo-area2)
+  std::vector<ErrorModelRow> fit_rows;
+  std::optional<std::array<double, 4>> fit;
   std::vector<std::pair<std::array<int, 3>, std::string>> skipped;
   double total_error = 0, total_norm2 = 0;
   // The field's relative error as its own images estimate it, no reference needed: each direction's error and energy

@@ -14,7 +14,7 @@
 
 int main(int argc, char** argv) {
   rf::Tool tool("refine-next", "One adaptive iteration: each direction's error, the worst triangles, the next set.");
-  std::string set_path, tri_path, out, errors_path, inner_out, cache_path, stats_path;
+  std::string set_path, tri_path, out, errors_path, inner_out, cache_path, stats_path, history_path;
   rf::RefineOptions opt;
   double min_radius_deg = 2;
   std::string measure = rf::error_measure_name(opt.measure), scheme = rf::scheme_name(opt.scheme);
@@ -50,10 +50,14 @@ int main(int argc, char** argv) {
   tool.app
       .add_option("--error", measure,
                   "direction error: loo (leave-one-out: the interpolation's own prediction from the others), "
-                  "loo-area / loo-area2 (a triangle's corners' sum times its solid angle / squared), projection "
-                  "(the paper's Eq. 7)")
+                  "loo-area / loo-area2 (a triangle's corners' sum times its solid angle / squared), loo-fit (a "
+                  "triangle's error as fitted to what the session's earlier insertions found; needs --history), "
+                  "projection (the paper's Eq. 7)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"loo", "loo-area", "loo-area2", "projection"}));
+      ->check(CLI::IsMember({"loo", "loo-area", "loo-area2", "loo-fit", "projection"}));
+  tool.app.add_option("--history", history_path,
+                      "loo-fit: the previous iteration's errors.json (its fit rows and insertions); every iteration "
+                      "after the first needs it");
   tool.app.add_option("--scheme", scheme, "the interpolation leave-one-out predicts with: solid-angle or planar")
       ->capture_default_str()
       ->check(CLI::IsMember({"solid-angle", "planar"}));
@@ -101,6 +105,18 @@ int main(int argc, char** argv) {
       how.rotate_rad = light_rotate_deg * M_PI / 180;
       opt.light = rf::light_per_triangle(rf::Locator(tri), light_path, how);
       inputs.push_back(light_path);
+    }
+    if (opt.measure == rf::ErrorMeasure::loo_fit && set.iteration > 0) {
+      if (history_path.empty())
+        throw rf::Error(set_path, "",
+                        "is iteration " + std::to_string(set.iteration) +
+                            "; --error loo-fit needs --history, the previous iteration's errors.json");
+      opt.history = rf::read_manifest(history_path, "errors");
+      if (opt.history.value("iteration", -1) != set.iteration - 1 || opt.history.value("error", "") != "loo-fit")
+        throw rf::Error(history_path, "",
+                        "is not the loo-fit analysis of iteration " + std::to_string(set.iteration - 1) +
+                            " (give the previous iteration's errors.json of this session)");
+      inputs.push_back(history_path);
     }
     // what the inner products were computed from: a cache of other images (folder, size, crop, filter) is not used
     const auto [w0, h0] = rf::exr_size(rf::image_path(opt.images, set.ids.at(0)));
