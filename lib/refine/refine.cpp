@@ -165,20 +165,21 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   // and the field's estimated relative error: each direction weighted by a third of its triangles' solid angle (with
   // a target light, by the square of a third of the light's energy over them: what the light-aware ranking weighs)
   std::vector<double> share(n, 0.0);
+  std::vector<std::array<double, 3>> features(fit ? nt : 0);  // loo-fit: corner error sum, solid angle, corner energy
   for (int t = 0; t < nt; ++t) {
     double e = 0, s = 0;
     for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
-    if (loo) s = 3 * mean_norm2;
-    r.tri_relative[t] = s > 0 ? e / s : 0;
     const double weight =
         !opt.light.empty() ? opt.light[t]
                            : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
+    if (fit) features[t] = {e, weight, s};
+    if (loo) s = 3 * mean_norm2;
+    r.tri_relative[t] = s > 0 ? e / s : 0;
     for (int v : tri.tris[t]) share[v] += weight / 3;
     r.tri_error[t] = e * std::pow(weight, area_power);
   }
   // loo-fit: each insertion of the previous iteration found the error its new direction now has (its leave-one-out
   // error: the field's error there before it was taken); with the earlier rows, the model ranks the triangles
-  std::vector<std::array<double, 3>> features;
   if (fit) {
     if (opt.history.is_object()) {
       for (const auto& row : opt.history.value("fit", json::object()).value("rows", json::array()))
@@ -193,14 +194,8 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
       }
     }
     r.fit = fit_error_model(r.fit_rows, 3 * static_cast<size_t>(opt.m));
-    features.resize(nt);
-    for (int t = 0; t < nt; ++t) {
-      double e = 0, energy = 0;
-      for (int v : tri.tris[t]) e += r.error[v], energy += r.norm2[v];
-      features[t] = {e, solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]),
-                     energy};
-      if (r.fit) r.tri_error[t] = model_error(*r.fit, features[t][0], features[t][1], features[t][2]);
-    }
+    if (r.fit)
+      for (int t = 0; t < nt; ++t) r.tri_error[t] = model_error(*r.fit, features[t][0], features[t][1], features[t][2]);
   }
   const int share_power = opt.light.empty() ? 1 : 2;
   double weighted_error = 0, weighted_norm2 = 0;
