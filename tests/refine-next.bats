@@ -4,6 +4,13 @@
 bats_require_minimum_version 1.5.0
 load helpers
 
+# the solid angle of each triangle of a tri.json, keyed "a,b,c" by its ids (Van Oosterom and Strackee)
+omega_by_ids='(.vertices | map({(.id | tostring): .dir}) | add) as $d
+  | [.triangles[] | (.ids | map($d[tostring])) as [$a, $b, $c]
+     | ($a[0] * ($b[1] * $c[2] - $b[2] * $c[1]) - $a[1] * ($b[0] * $c[2] - $b[2] * $c[0]) + $a[2] * ($b[0] * $c[1] - $b[1] * $c[0])) as $num
+     | (1 + ($a[0] * $b[0] + $a[1] * $b[1] + $a[2] * $b[2]) + ($b[0] * $c[0] + $b[1] * $c[1] + $b[2] * $c[2]) + ($c[0] * $a[0] + $c[1] * $a[1] + $c[2] * $a[2])) as $den
+     | {key: (.ids | map(tostring) | join(",")), value: (2 * atan2($num; $den))}] | from_entries'
+
 setup() {
   cd "$BATS_TEST_TMPDIR"
   fixed-pattern -n 64 -o set.json
@@ -59,14 +66,9 @@ setup() {
   done
   # loo-area2 ranks triangles by the corners' sum times the squared solid angle (Van Oosterom and Strackee)
   refine-next set.json --tri tri.json -m 8 --error loo -o n2.json --errors e-loo.json
-  jq -e --slurpfile l e-loo.json '(.vertices | map({(.id | tostring): .dir}) | add) as $d
-    | [.triangles[].ids | map($d[tostring])] as $t
-    | [range(0; $t | length) | $t[.] as [$a, $b, $c]
-       | ($a[0] * ($b[1] * $c[2] - $b[2] * $c[1]) - $a[1] * ($b[0] * $c[2] - $b[2] * $c[0]) + $a[2] * ($b[0] * $c[1] - $b[1] * $c[0])) as $num
-       | (1 + ($a[0] * $b[0] + $a[1] * $b[1] + $a[2] * $b[2]) + ($b[0] * $c[0] + $b[1] * $c[1] + $b[2] * $c[2]) + ($c[0] * $a[0] + $c[1] * $a[1] + $c[2] * $a[2])) as $den
-       | 2 * atan2($num; $den)] as $omega
-    | [range(0; $omega | length) | $l[0].triangles[.].error * $omega[.] * $omega[.]] as $want
-    | input.triangles as $got | [range(0; $got | length) | ($got[.].error - $want[.]) | fabs] | max < 1e-12 * ($want | max)' tri.json e.json
+  jq -e --slurpfile l e-loo.json --argjson om "$(jq "$omega_by_ids" tri.json)" \
+    '[$l[0].triangles[] | .error * $om[.ids | map(tostring) | join(",")] * $om[.ids | map(tostring) | join(",")]] as $want
+    | .triangles as $got | [range(0; $got | length) | ($got[.].error - $want[.]) | fabs] | max < 1e-12 * ($want | max)' e.json
 }
 
 @test "refine-next --light: the new directions go where the target light is" {
@@ -233,19 +235,13 @@ setup() {
 }
 
 @test "refine-next --error loo-fit: a model fitted to the errors the session's insertions found ranks the triangles" {
-  # the solid angle of each triangle of tri.json, by id triple (Van Oosterom and Strackee, as above)
-  omega='(.vertices | map({(.id | tostring): .dir}) | add) as $d
-    | [.triangles[] | (.ids | map($d[tostring])) as [$a, $b, $c]
-       | ($a[0] * ($b[1] * $c[2] - $b[2] * $c[1]) - $a[1] * ($b[0] * $c[2] - $b[2] * $c[0]) + $a[2] * ($b[0] * $c[1] - $b[1] * $c[0])) as $num
-       | (1 + ($a[0] * $b[0] + $a[1] * $b[1] + $a[2] * $b[2]) + ($b[0] * $c[0] + $b[1] * $c[1] + $b[2] * $c[2]) + ($c[0] * $a[0] + $c[1] * $a[1] + $c[2] * $a[2])) as $den
-       | {key: (.ids | map(tostring) | join(",")), value: (2 * atan2($num; $den))}] | from_entries'
   # iteration 0: no history, so no model: the ranking is loo-area2's, and each insertion records its triangle's
   # corner leave-one-out sum, solid angle and corner energy
   refine-next set.json --tri tri.json -m 16 --error loo-fit -o s1.json --errors e0.json --inner i0.json
   refine-next set.json --tri tri.json -m 16 --error loo-area2 -o a2.json --errors a2e.json
   jq -e '.fit == {rows: [], coefficients: null}' e0.json
   cmp <(jq '[.triangles, (.inserted | map(del(.features)))]' e0.json) <(jq '[.triangles, .inserted]' a2e.json)
-  jq -e --argjson om "$(jq "$omega" tri.json)" '(.directions | map({(.id | tostring): .}) | add) as $d
+  jq -e --argjson om "$(jq "$omega_by_ids" tri.json)" '(.directions | map({(.id | tostring): .}) | add) as $d
     | all(.inserted[]; .triangle as $t | .features as [$l, $o, $e]
         | ($l - ($t | map($d[tostring].error) | add) | fabs) <= 1e-12 * $l
         and ($e - ($t | map($d[tostring].norm2) | add) | fabs) <= 1e-12 * $e
@@ -273,7 +269,7 @@ setup() {
   jq -e '(.fit.rows | length) == 32 and .fit.coefficients == null' e2.json  # fewer than three iterations' insertions
   # iteration 3: 48 rows, a model: slopes >= 0, and each triangle's error is exp(c0) loo^c1 Ω^c2 E^c3 Ω (1e-9)
   jq -e '(.fit.rows | length) == 48 and (.fit.coefficients | length == 4 and all(.[1:][]; . >= 0))' e3.json
-  jq -e --argjson om "$(jq "$omega" t3.json)" '(.directions | map({(.id | tostring): .}) | add) as $d | .fit.coefficients as [$c0, $c1, $c2, $c3]
+  jq -e --argjson om "$(jq "$omega_by_ids" t3.json)" '(.directions | map({(.id | tostring): .}) | add) as $d | .fit.coefficients as [$c0, $c1, $c2, $c3]
     | all(.triangles[]; (.ids | map(tostring) | join(",")) as $k
         | (.ids | map($d[tostring].error) | add) as $l | (.ids | map($d[tostring].norm2) | add) as $e
         | (($c0 | exp) * pow($l; $c1) * pow($om[$k]; $c2) * pow($e; $c3) * $om[$k]) as $want
