@@ -26,6 +26,11 @@ ERROR_MEASURE ?= loo-area2
 # LIGHT_AWARE=1: refine for the target light (MAP turned by ROTATE_DEG): loo-area2 with the light's energy over each
 # triangle in place of its solid angle (refine-next --light)
 LIGHT_AWARE ?= 0
+# EXPLORE: of the M, this many go first to the largest triangles, whatever their error (refine-next --explore):
+# leave-one-out is measured at the corners and cannot see what lies inside a large triangle; measured by
+# bench-adaptive (docs/results.md). Light-aware sessions were measured without it, and a session started before it
+# existed (its session.json does not name it) goes on without it, as it began.
+EXPLORE ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(if $(wildcard $(SESSION)/session.json),$(if $(findstring "EXPLORE",$(file <$(SESSION)/session.json)),4,0),4))
 refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(abspath $(MAP)) --light-rotate-deg $(ROTATE_DEG))
 # ERROR_MEASURE=loo-fit: each iteration after the first reads the previous one's errors.json (the model's rows)
 refine_history = $(if $(filter loo-fit,$(ERROR_MEASURE)),$(if $(filter -01,$(1)),,$(2)iter/$(1)/errors.json))
@@ -48,7 +53,7 @@ FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
 PIPELINE := adaptive
-SESSION_VARS := N0 M ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA FISHEYE_EXPOSURES_MS LENS_RADIUS EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
+SESSION_VARS := N0 M EXPLORE ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA FISHEYE_EXPOSURES_MS LENS_RADIUS EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
   REF_N REF_SEED REF_FRACTION
 FIRST_SET = $(SESSION)/iter/000/set.json
 FIELD_TRI = $(FINAL_TRI)
@@ -76,7 +81,7 @@ $(SESSION)/iter/$(2)/tri.json: $(SESSION)/iter/$(2)/set.json
 $(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json $(POOL) $(call refine_history,$(3),$(SESSION)/)
 	@mkdir -p $(SESSION)/iter/$(4) $(SESSION)/cache/stats
 	$(RF_ROOT)/pipelines/step $(SESSION) iter/$(4)/set.json $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
-	  -m $(M) --error $(ERROR_MEASURE) $(refine_light) $(POOL_FLAG) --scheme $(REFINE_SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
+	  -m $(M) --explore $(EXPLORE) --error $(ERROR_MEASURE) $(refine_light) $(POOL_FLAG) --scheme $(REFINE_SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(3)/inner.json $(if $(call refine_history,$(3)),--history $(call refine_history,$(3))) \
 	  --errors iter/$(2)/errors.json --inner iter/$(2)/inner.json -o iter/$(4)/set.json --stats cache/stats/$(2).json
 endef

@@ -114,6 +114,22 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
     all(. as $p | [0, 360, -360] | any(($p + .) >= -20 and ($p + .) <= 110))' l/iter/002/set.json
 }
 
+@test "adaptive.mk EXPLORE: 4 of each iteration's M go to the largest triangles; none refining for a light, or in a session begun without it" {
+  adaptive SESSION=x N0=48 ITERATIONS=2 M=8 TOLERANCE=0 >/dev/null 2>&1
+  jq -e '.parameters.EXPLORE == "4"' x/session.json
+  for j in 000 001; do
+    jq -e '[.inserted[] | .explored // false] == [true, true, true, true, false, false, false, false]' x/iter/$j/errors.json
+  done
+  adaptive SESSION=l N0=48 ITERATIONS=1 M=8 TOLERANCE=0 MAP="$ROOT/tests/data/envmaps/sunset.exr" LIGHT_AWARE=1 >/dev/null 2>&1
+  jq -e '.parameters.EXPLORE == "0"' l/session.json
+  jq -e '([.inserted[] | select(.explored)] | length) == 0 and (.inserted | length) == 8' l/iter/000/errors.json
+  # a session whose session.json does not name EXPLORE (started by an older build) goes on as it began
+  jq 'del(.parameters.EXPLORE)' x/session.json > old.json && mv old.json x/session.json
+  adaptive SESSION=x N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
+  jq -e '.command | contains("--explore 0")' x/log/iter/003/set.json.json
+  jq -e '([.inserted[] | select(.explored)] | length) == 0 and (.inserted | length) == 8' x/iter/002/errors.json
+}
+
 @test "adaptive.mk two-level: sparse S_0 directions recorded wide, scaled to their narrow neighbourhood" {
   adaptive SESSION=t N0=48 ITERATIONS=3 M=8 TOLERANCE=0 two-level >/dev/null 2>&1
   n=$(jq '.directions | length' t/two-level/wide.json)

@@ -255,6 +255,10 @@ setup() {
   run --separate-stderr refine-next s1.json --tri t1.json -m 16 --error loo-fit --history a2e.json -o s2.json --errors e1.json
   [ "$status" -ne 0 ]
   [[ "$stderr" == "refine-next: a2e.json: is not the loo-fit analysis of iteration 0 "* ]]
+  # another measure needs no history: a history given to it is a mistake, not ignored
+  run --separate-stderr refine-next s1.json --tri t1.json -m 16 --error loo-area2 --history e0.json -o s2.json --errors e1.json
+  [ "$status" -eq 2 ]
+  [ "$stderr" = "refine-next: --history: is for --error loo-fit only (the other measures need no history) (see refine-next --help)" ]
   [ ! -e s2.json ] && [ ! -e e1.json ]
   # iterations 1-3: each adds a row per earlier insertion, its features then and the error its direction has now
   prev=e0.json
@@ -281,4 +285,34 @@ setup() {
       ([$r[] | .[3] - .[0] - .[1]] | add / length) as $b
     | sse($c) < sse([$b, 1, 1, 0])
       and all(range(1; 4) as $i | (-0.05, 0.05) as $s | $c | .[$i] += $s | select(.[$i] >= 0); sse($c) <= sse(.) + 1e-9)' e3.json
+}
+
+@test "refine-next --explore: the largest triangles are tried first, whatever their error; then the ranking" {
+  refine-next set.json --tri tri.json -m 16 -o s1.json --errors e0.json
+  rig-render --scene bottle --set s1.json --out-dir images --width 24 --height 24
+  triangulate s1.json -o t1.json
+  refine-next s1.json --tri t1.json -m 16 --explore 4 -o x.json --errors xe.json
+  refine-next s1.json --tri t1.json -m 16 -o r.json --errors re.json
+  # 16 new directions, the first 4 explored
+  jq -e '[.inserted[] | .explored // false] == [true, true, true, true] + [range(12) | false]' xe.json
+  # they are the 4 largest triangles (solid angle, computed here) of those at or above the 2 degree minimum circumradius
+  jq -e --argjson om "$(jq "$omega_by_ids" t1.json)" '
+    [.triangles[] | select(.circumradius_rad >= 2 * 3.141592653589793 / 180) | .ids | map(tostring) | join(",")]
+    | sort_by(-$om[.]) | .[:4] as $largest
+    | (input.inserted[:4] | map(.triangle | map(tostring) | join(","))) == $largest' xe.json xe.json
+  # and far down the error ranking (their rank is their triangle's place in it, 1 = the worst)
+  jq -e '[.triangles[].error] as $e
+    | all(.inserted[:4][]; .triangle_error as $x | .rank == ([$e[] | select(. > $x)] | length) + 1 and .rank > 16)' xe.json
+  # the other 12 follow the ranking: every triangle ranked above the last of them was inserted or passed over (why
+  # is in skipped), as without exploration
+  jq -e '[.inserted[4:][].rank] | . == sort' xe.json
+  jq -e --slurpfile r re.json '((.inserted | map(.triangle)) + (.skipped | map(.triangle))) as $seen
+    | .inserted[-1].rank as $last
+    | all($r[0].triangles | to_entries | sort_by(-.value.error) | .[:$last][]; .value.ids as $t | $seen | index([$t]) != null)' xe.json
+  # --explore 0 is the default
+  refine-next s1.json --tri t1.json -m 16 --explore 0 -o z.json --errors ze.json
+  cmp <(jq 'del(.producer)' z.json) <(jq 'del(.producer)' r.json)
+  cmp <(jq 'del(.producer)' ze.json) <(jq 'del(.producer)' re.json)
+  run --separate-stderr refine-next s1.json --tri t1.json --explore -1 -o z.json
+  [ "$status" -eq 2 ]
 }

@@ -164,7 +164,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   const double mean_norm2 = n > 0 ? r.total_norm2 / n : 0;
   // and the field's estimated relative error: each direction weighted by a third of its triangles' solid angle (with
   // a target light, by the square of a third of the light's energy over them: what the light-aware ranking weighs)
-  std::vector<double> share(n, 0.0);
+  std::vector<double> share(n, 0.0), weights(nt);
   std::vector<std::array<double, 3>> features(fit ? nt : 0);  // loo-fit: corner error sum, solid angle, corner energy
   for (int t = 0; t < nt; ++t) {
     double e = 0, s = 0;
@@ -172,6 +172,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     const double weight =
         !opt.light.empty() ? opt.light[t]
                            : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
+    weights[t] = weight;
     if (fit) features[t] = {e, weight, s};
     if (loo) s = 3 * mean_norm2;
     r.tri_relative[t] = s > 0 ? e / s : 0;
@@ -242,17 +243,17 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
       pool_open.push_back(opt.pool.source_id(k) >= 0 && !used.count(opt.pool.source_id(k)) &&
                           opt.pool.dirs[k].z() >= 0);
   }
-  for (int rank = 0; rank < nt && static_cast<int>(r.inserted.size()) < room; ++rank) {
-    const int t = order[rank];
+  // One triangle's circumcentre (or the pool's nearest unused direction) inserted, or why it was passed over.
+  std::vector<char> tried(nt, 0);
+  auto try_insert = [&](int t, int rank, bool explored) {
+    tried[t] = 1;
+    auto skip = [&](const std::string& why) {
+      r.skipped.push_back({ids_of(t), why});
+      return false;
+    };
     const double radius = tri.circumradius_rad[t];
-    if (radius < opt.min_radius_rad) {
-      r.skipped.push_back({ids_of(t), "circumradius below the minimum"});
-      continue;
-    }
-    if (r.tri_relative[t] < opt.tolerance || r.tri_error[t] <= 0) {
-      r.skipped.push_back({ids_of(t), "error below the tolerance"});
-      continue;
-    }
+    if (radius < opt.min_radius_rad) return skip("circumradius below the minimum");
+    if (r.tri_relative[t] < opt.tolerance || r.tri_error[t] <= 0) return skip("error below the tolerance");
     Vec3 c = tri.circumcentre[t];
     std::string note;
     const double gap = std::max(opt.min_radius_rad, 0.5 * radius);
@@ -275,48 +276,53 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
         for (const auto& ins : r.inserted) clear = clear && angle_between(ins.dir, opt.pool.dirs[k]) >= gap;
         if (clear) best = static_cast<int>(k), best_angle = a;
       }
-      if (best < 0) {
-        r.skipped.push_back({ids_of(t), "no unused source direction inside its circumcircle"});
-        continue;
-      }
+      if (best < 0) return skip("no unused source direction inside its circumcircle");
       ++refinable;
       pool_open[best] = 0;
-      r.inserted.push_back({next_id++, opt.pool.dirs[best], ids_of(t), r.tri_error[t], radius, rank + 1,
+      r.inserted.push_back({next_id++, opt.pool.dirs[best], ids_of(t), r.tri_error[t], radius, rank,
                             "source direction " + std::to_string(opt.pool.source_ids[best]), opt.pool.source_ids[best],
                             asked});
-      if (fit) r.inserted.back().features = features[t];
-      continue;
-    }
-    ++refinable;
-    if (c.z() < 0) {  // a circumcentre below the horizon moves up onto it: the rig lights the upper hemisphere
-      c.z() = 0;
-      c.normalize();
-      note = "circumcentre below the horizon, moved onto it";
-    }
-    // Too close to a direction inserted in this iteration (the circumcentres of neighbouring, nearly co-circular
-    // triangles nearly coincide) or, after moving onto the horizon, to an existing one: take the next triangle.
-    bool close = false;
-    for (const auto& ins : r.inserted)
-      if (angle_between(ins.dir, c) < gap) {
-        r.skipped.push_back({ids_of(t), "circumcentre close to new direction " + std::to_string(ins.id)});
-        close = true;
-        break;
+    } else {
+      ++refinable;
+      if (c.z() < 0) {  // a circumcentre below the horizon moves up onto it: the rig lights the upper hemisphere
+        c.z() = 0;
+        c.normalize();
+        note = "circumcentre below the horizon, moved onto it";
       }
-    if (close) continue;
-    if (!far_from_set(c)) {
-      r.skipped.push_back({ids_of(t), "circumcentre close to an existing direction"});
-      continue;
+      // Too close to a direction inserted in this iteration (the circumcentres of neighbouring, nearly co-circular
+      // triangles nearly coincide) or, after moving onto the horizon, to an existing one: take the next triangle.
+      for (const auto& ins : r.inserted)
+        if (angle_between(ins.dir, c) < gap)
+          return skip("circumcentre close to new direction " + std::to_string(ins.id));
+      if (!far_from_set(c)) return skip("circumcentre close to an existing direction");
+      bool inside = true;
+      for (int e = 0; e < 3; ++e) {
+        const Vec3& a = tri.dirs[tri.tris[t][e]];
+        const Vec3& b = tri.dirs[tri.tris[t][(e + 1) % 3]];
+        inside = inside && a.cross(b).dot(c) >= 0;
+      }
+      if (!inside && note.empty()) note = "circumcentre outside its triangle";
+      r.inserted.push_back({next_id++, c, ids_of(t), r.tri_error[t], radius, rank, note});
     }
-    bool inside = true;
-    for (int e = 0; e < 3; ++e) {
-      const Vec3& a = tri.dirs[tri.tris[t][e]];
-      const Vec3& b = tri.dirs[tri.tris[t][(e + 1) % 3]];
-      inside = inside && a.cross(b).dot(c) >= 0;
-    }
-    if (!inside && note.empty()) note = "circumcentre outside its triangle";
-    r.inserted.push_back({next_id++, c, ids_of(t), r.tri_error[t], radius, rank + 1, note});
     if (fit) r.inserted.back().features = features[t];
+    r.inserted.back().explored = explored;
+    return true;
+  };
+  // Exploration first: the `explore` largest triangles above the minimum circumradius (by the ranking's weight: solid
+  // angle, or the light's energy) are tried before the ranking, whatever their error (the tolerance and the spacing
+  // rules still apply). Leave-one-out is measured at the corners; what lies inside a large triangle whose corners
+  // predict each other well (a highlight no corner sees) it cannot know.
+  if (opt.explore > 0) {
+    std::vector<int> rank_of(nt), by_size(nt);
+    for (int k = 0; k < nt; ++k) rank_of[order[k]] = k + 1;
+    std::iota(by_size.begin(), by_size.end(), 0);
+    std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return weights[a] > weights[b]; });
+    for (int k = 0, left = opt.explore; k < nt && left > 0 && static_cast<int>(r.inserted.size()) < room; ++k)
+      if (tri.circumradius_rad[by_size[k]] >= opt.min_radius_rad)
+        try_insert(by_size[k], rank_of[by_size[k]], true), --left;
   }
+  for (int rank = 0; rank < nt && static_cast<int>(r.inserted.size()) < room; ++rank)
+    if (!tried[order[rank]]) try_insert(order[rank], rank + 1, false);
   r.next.source_ids.resize(set.ids.size(), -1);
   r.next.requested.resize(set.ids.size(), Vec3::Constant(NAN));
   for (const auto& ins : r.inserted) {
@@ -403,6 +409,7 @@ json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasur
     if (x.source_id >= 0)  // from a pool: the source direction, and how far the circumcentre is
       e["source_id"] = x.source_id, e["circumcentre_angle_rad"] = angle_between(x.requested, x.dir);
     if (measure == ErrorMeasure::loo_fit) e["features"] = x.features;
+    if (x.explored) e["explored"] = true;
     ins.push_back(e);
   }
   for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});

@@ -37,7 +37,10 @@ struct RefineOptions {
   // The target light's energy over each triangle (light_per_triangle), when the user knows it: with loo-area2, the
   // light's energy replaces the solid angle (a constant light of 1 gives loo-area2 itself). Empty: none.
   std::vector<double> light;
-  int m = 16;                              // directions added per iteration
+  int m = 16;  // directions added per iteration
+  // of the m, this many go first to the largest triangles (by the ranking's weight: the solid angle, or the light's
+  // energy), above the minimum circumradius and the tolerance, whatever their error: exploration
+  int explore = 0;
   double min_radius_rad = 2 * M_PI / 180;  // triangles with a smaller circumradius are not refined
   double tolerance = 0;                    // triangles whose error relative to their images' energy is below
                                            // this are modelled well enough (0: refine while anything is left)
@@ -62,11 +65,12 @@ struct Insertion {
   Vec3 dir;
   std::array<int, 3> triangle_ids;
   double triangle_error, circumradius_rad;
-  int rank;  // 1 = the worst triangle
+  int rank;  // its triangle's place in the error ranking, 1 = the worst
   std::string note;
   int source_id = -1;                    // from a pool: the source direction taken ...
   Vec3 requested = Vec3::Constant(NAN);  // ... in place of this circumcentre
   std::array<double, 3> features{};      // loo-fit: its triangle's corner leave-one-out sum, solid angle, energy
+  bool explored = false;                 // chosen for its size (RefineOptions::explore), not its error rank
 };
 
 struct RefineResult {

@@ -32,6 +32,12 @@ int main(int argc, char** argv) {
   tool.app.add_option("--stats", stats_path,
                       "what the caches saved this run: pairs computed and reused, images read "
                       "and from the analysis cache (rf/refine-stats/1)");
+  tool.app
+      .add_option("--explore", opt.explore,
+                  "of the m, this many go first to the largest triangles (solid angle, or the light's energy) "
+                  "above --min-radius-deg, whatever their error")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   tool.app.add_option("-m", opt.m, "directions added per iteration")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
@@ -106,6 +112,8 @@ int main(int argc, char** argv) {
       opt.light = rf::light_per_triangle(rf::Locator(tri), light_path, how);
       inputs.push_back(light_path);
     }
+    if (!history_path.empty() && opt.measure != rf::ErrorMeasure::loo_fit)
+      throw rf::UsageError("--history", "is for --error loo-fit only (the other measures need no history)");
     if (opt.measure == rf::ErrorMeasure::loo_fit && set.iteration > 0) {
       if (history_path.empty())
         throw rf::Error(set_path, "",
