@@ -2,7 +2,7 @@
 # make bench-adaptive: the paper's Fig. 7 on the virtual rig, with honest statistics. On bottle, board and figure
 # (narrow kernel, RES x RES):
 #   fixed patterns of n = 256, 512, 1024 directions, one per pattern seed (SEEDS);
-#   adaptive sessions (pipelines/adaptive.mk with its defaults: N0, M, ERROR_MEASURE; each may be given, e.g.
+#   adaptive sessions (pipelines/adaptive.mk with its defaults: N0, M, EXPLORE, ERROR_MEASURE; each may be given, e.g.
 #   ERROR_MEASURE=loo-fit), one per start seed (SEEDS),
 #   run to 1024 images and evaluated at every iteration;
 # each field against REF_N reference directions of the same scene (point light, relative SSE, sse-eval), and relit in
@@ -62,7 +62,7 @@ for scene in $SCENES; do
   R=$W/ref-$scene-$RES
   if [ ! -e "$R/done" ]; then
     rm -rf "$R"; mkdir -p "$R/images"
-    "$B/fixed-pattern" -n "$REF_N" --seed 1000 -o "$R/set.json"
+    pattern "$REF_N" 1000 "$R/set.json"
     "$B/rig-render" --scene "$scene" --set "$R/set.json" --out-dir "$R/images" --width "$RES" --height "$RES" -q
     relit_truth "$R/env" "$scene" "$RES" "$ENV_REF_N" 1001
     touch "$R/done"
@@ -97,8 +97,8 @@ for scene in $SCENES; do
       fi
     done
   done
-  em=${ERROR_MEASURE:-$(awk '$1 == "ERROR_MEASURE" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
-  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, ERROR_MEASURE=$em; seeds: $SEEDS; mean [min, max] over seeds"
+  read -r em ex <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE)"' "$W/adaptive-$scene-$RES-${SEEDS%% *}/session.json")"
+  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em; seeds: $SEEDS; mean [min, max] over seeds"
   echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light against $ENV_REF_N directions relit"
   printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
     "median f." "(ad.)" ratio "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"
