@@ -38,8 +38,9 @@ struct RefineOptions {
   // light's energy replaces the solid angle (a constant light of 1 gives loo-area2 itself). Empty: none.
   std::vector<double> light;
   int m = 16;  // directions added per iteration
-  // of the m, this many go first to the largest triangles (by the ranking's weight: the solid angle, or the light's
-  // energy), above the minimum circumradius and the tolerance, whatever their error: exploration
+  // exploration: the `explore` largest triangles above the minimum circumradius (by the ranking's weight: the solid
+  // angle, or the light's energy) are tried before the ranking, whatever their error; the tolerance and the spacing
+  // rules apply to them as to the ranked ones, and one that fails them is not replaced
   int explore = 0;
   double min_radius_rad = 2 * M_PI / 180;  // triangles with a smaller circumradius are not refined
   double tolerance = 0;                    // triangles whose error relative to their images' energy is below
