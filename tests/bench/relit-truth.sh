@@ -2,7 +2,7 @@
 # (set.json, images/, tri.json) relit in each map of MAPS turned by each angle of ROTS, DIR/env-<map>-<rot>.exr: the
 # environment-light reference a field is compared with. Made once (DIR/done). Needs B, W, ENVMAPS, MAPS, ROTS.
 # pattern N SEED OUT: fixed-pattern -n N --seed SEED -o OUT, optimised once per work folder and fixed-pattern binary (W/patterns):
-# the charges take about 20 minutes of CPU at 8000, and every scene's references use the same sets
+# the charges take more than half an hour of CPU at 8000, and every scene's references use the same sets
 pattern() {
   local c
   c=$W/patterns/$1-$2-$(cksum < "$B/fixed-pattern" | cut -d' ' -f1).json
