@@ -27,10 +27,15 @@ ERROR_MEASURE ?= loo-area2
 # triangle in place of its solid angle (refine-next --light)
 LIGHT_AWARE ?= 0
 # EXPLORE: of the M, this many go first to the largest triangles, whatever their error (refine-next --explore):
-# leave-one-out is measured at the corners and cannot see what lies inside a large triangle; measured by
-# bench-adaptive (docs/results.md). Light-aware sessions were measured without it, and a session started before it
-# existed (its session.json does not name it) goes on without it, as it began.
-EXPLORE ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(if $(wildcard $(SESSION)/session.json),$(if $(findstring "EXPLORE",$(file <$(SESSION)/session.json)),4,0),4))
+# leave-one-out is measured at the corners and cannot see what lies inside a large triangle. auto (the default): M/4
+# at first, then one more or one fewer each iteration (1 to M/2) as the previous iteration's explored insertions found
+# more or less than its ranked ones; measured by bench-adaptive (docs/results.md). Light-aware sessions were measured
+# without it. A session goes on with the EXPLORE it began with (read from its session.json; one started before the
+# option existed names none, and goes on without it).
+comma := ,
+quote := "
+recorded_explore = $(patsubst EXPLORE=%,%,$(filter EXPLORE=%,$(subst },,$(subst $(comma), ,$(subst $(quote),,$(subst $(quote)EXPLORE$(quote):$(quote),EXPLORE=,$(subst $(quote): $(quote),$(quote):$(quote),$(file <$(1)))))))))
+EXPLORE ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(if $(wildcard $(SESSION)/session.json),$(or $(call recorded_explore,$(SESSION)/session.json),0),auto))
 refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(abspath $(MAP)) --light-rotate-deg $(ROTATE_DEG))
 # ERROR_MEASURE=loo-fit: each iteration after the first reads the previous one's errors.json (the model's rows)
 refine_history = $(if $(filter loo-fit,$(ERROR_MEASURE)),$(if $(filter -01,$(1)),,$(2)iter/$(1)/errors.json))

@@ -114,20 +114,32 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
     all(. as $p | [0, 360, -360] | any(($p + .) >= -20 and ($p + .) <= 110))' l/iter/002/set.json
 }
 
-@test "adaptive.mk EXPLORE: 4 of each iteration's M go to the largest triangles; none refining for a light, or in a session begun without it" {
-  adaptive SESSION=x N0=48 ITERATIONS=2 M=8 TOLERANCE=0 >/dev/null 2>&1
-  jq -e '.parameters.EXPLORE == "4"' x/session.json
-  for j in 000 001; do
-    jq -e '[.inserted[] | .explored // false] == [true, true, true, true, false, false, false, false]' x/iter/$j/errors.json
+@test "adaptive.mk EXPLORE: auto by default (M/4 first, then moved by what was found); none refining for a light; a session goes on as it began" {
+  adaptive SESSION=x N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
+  jq -e '.parameters.EXPLORE == "auto"' x/session.json
+  jq -e '.exploration.k == 2 and .exploration.previous_k == null' x/iter/000/errors.json
+  # each iteration's count is the previous one's moved by one toward the kind that found more (between 1 and M/2),
+  # and its first k insertions are the explored ones
+  for j in 000 001 002; do
+    jq -e '.exploration.k as $k | [.inserted[] | .explored // false] == [range($k) | true] + [range(8 - $k) | false]' x/iter/$j/errors.json
+  done
+  for j in 001 002; do
+    jq -e '.exploration | .k == ([1, ([4, .previous_k + (if .found.explored > .found.ranked then 1 elif .found.explored < .found.ranked then -1 else 0 end)] | min)] | max)' x/iter/$j/errors.json
   done
   adaptive SESSION=l N0=48 ITERATIONS=1 M=8 TOLERANCE=0 MAP="$ROOT/tests/data/envmaps/sunset.exr" LIGHT_AWARE=1 >/dev/null 2>&1
   jq -e '.parameters.EXPLORE == "0"' l/session.json
-  jq -e '([.inserted[] | select(.explored)] | length) == 0 and (.inserted | length) == 8' l/iter/000/errors.json
-  # a session whose session.json does not name EXPLORE (started by an older build) goes on as it began
-  jq 'del(.parameters.EXPLORE)' x/session.json > old.json && mv old.json x/session.json
+  jq -e '([.inserted[] | select(.explored)] | length) == 0 and (.inserted | length) == 8 and (has("exploration") | not)' l/iter/000/errors.json
+  # a session started with a count goes on with it (its session.json names EXPLORE = 4, as the previous build's default)
+  jq '.parameters.EXPLORE = "4"' x/session.json > old.json && mv old.json x/session.json
+  rm x/iter/003/set.json
   adaptive SESSION=x N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
-  jq -e '.command | contains("--explore 0")' x/log/iter/003/set.json.json
-  jq -e '([.inserted[] | select(.explored)] | length) == 0 and (.inserted | length) == 8' x/iter/002/errors.json
+  jq -e '.command | contains("--explore 4 ")' x/log/iter/003/set.json.json
+  jq -e '[.inserted[] | .explored // false] == [true, true, true, true, false, false, false, false]' x/iter/002/errors.json
+  # one whose session.json does not name EXPLORE (started before the option existed) goes on without it
+  jq 'del(.parameters.EXPLORE)' x/session.json > old.json && mv old.json x/session.json
+  adaptive SESSION=x N0=48 ITERATIONS=4 M=8 TOLERANCE=0 >/dev/null 2>&1
+  jq -e '.command | contains("--explore 0 ")' x/log/iter/004/set.json.json
+  jq -e '([.inserted[] | select(.explored)] | length) == 0 and (.inserted | length) == 8' x/iter/003/errors.json
 }
 
 @test "adaptive.mk two-level: sparse S_0 directions recorded wide, scaled to their narrow neighbourhood" {

@@ -316,3 +316,55 @@ setup() {
   run --separate-stderr refine-next s1.json --tri t1.json --explore -1 -o z.json
   [ "$status" -eq 2 ]
 }
+
+@test "refine-next --explore auto: m/4 at first; then one more or one fewer as the explored insertions found more or less" {
+  refine-next set.json --tri tri.json -m 16 -o s1.json --errors e0.json
+  rig-render --scene bottle --set s1.json --out-dir images --width 24 --height 24
+  triangulate s1.json -o t1.json
+  # a set with no exploration recorded starts at m / 4: the same choice as --explore 4
+  refine-next s1.json --tri t1.json -m 16 --explore auto -o a.json --errors ae.json
+  refine-next s1.json --tri t1.json -m 16 --explore 4 -o x.json --errors xe.json
+  jq -e '.exploration == {k: 4, previous_k: null, found: {explored: null, ranked: null}}' ae.json
+  cmp <(jq '.inserted' ae.json) <(jq '.inserted' xe.json)
+  # the set records each insertion's kind and its triangle's weight (the solid angle, computed here)
+  jq -e --argjson om "$(jq "$omega_by_ids" t1.json)" --slurpfile e ae.json '.refinement.exploration
+    | .k == 4 and ([.insertions[].id] == [$e[0].inserted[].id])
+      and ([.insertions[].explored] == [$e[0].inserted[] | .explored // false])
+      and ([range(16) as $k | (.insertions[$k].weight - $om[$e[0].inserted[$k].triangle | map(tostring) | join(",")]) | fabs]
+           | max) <= 1e-12' a.json
+  # the next iteration compares what each kind found: its leave-one-out error now times its triangle's weight squared
+  # (loo-area2's power), the mean over each kind, and moves the count by one toward the larger
+  rig-render --scene bottle --set a.json --out-dir images --width 24 --height 24
+  triangulate a.json -o ta.json
+  refine-next a.json --tri ta.json -m 16 --explore auto -o b.json --errors be.json
+  jq -e --slurpfile a a.json '(.directions | map({(.id | tostring): .error}) | add) as $err
+    | [$a[0].refinement.exploration.insertions[] | {explored, found: ($err[.id | tostring] * .weight * .weight)}] as $f
+    | ([$f[] | select(.explored) | .found] | add / length) as $x
+    | ([$f[] | select(.explored | not) | .found] | add / length) as $r
+    | .exploration.previous_k == 4
+      and ((.exploration.found.explored - $x) | fabs) <= 1e-12 * $x and ((.exploration.found.ranked - $r) | fabs) <= 1e-12 * $r
+      and .exploration.k == (if $x > $r then 5 elif $x < $r then 3 else 4 end)
+      and ([.inserted[] | .explored // false] == [range(.exploration.k) | true] + [range(16 - .exploration.k) | false])' be.json
+  # between 1 and m / 2: the same set with the count recorded at a bound, and its insertions' kinds such that the
+  # comparison pushes past it (the recorded kinds, or the opposite), stays at the bound
+  up=$(jq '.exploration | if .found.explored > .found.ranked then "." else "not" end' -r be.json)
+  jq --arg up "$up" '.refinement.exploration.k = 8 | .refinement.exploration.insertions[].explored |= (if $up == "." then . else not end)' a.json > hi.json
+  jq --arg up "$up" '.refinement.exploration.k = 1 | .refinement.exploration.insertions[].explored |= (if $up == "." then not else . end)' a.json > lo.json
+  refine-next hi.json --tri ta.json -m 16 --explore auto -o hs.json --errors he.json
+  refine-next lo.json --tri ta.json -m 16 --explore auto -o ls.json --errors le.json
+  jq -e '.exploration.k == 8 and .exploration.previous_k == 8 and .exploration.found.explored > .exploration.found.ranked' he.json
+  jq -e '.exploration.k == 1 and .exploration.previous_k == 1 and .exploration.found.explored < .exploration.found.ranked' le.json
+  # m = 1 leaves no room to explore; m = 2 starts at 1
+  refine-next s1.json --tri t1.json -m 1 --explore auto -o m1.json --errors m1e.json
+  refine-next s1.json --tri t1.json -m 2 --explore auto -o m2.json --errors m2e.json
+  jq -e '.exploration.k == 0 and (.inserted | length) == 1 and (.inserted[0] | has("explored") | not)' m1e.json
+  jq -e '.exploration.k == 1 and [.inserted[] | .explored // false] == [true, false]' m2e.json
+  # without auto, errors.json has no exploration record and the set none
+  jq -e 'has("exploration") | not' xe.json
+  jq -e '.refinement | has("exploration") | not' x.json
+  run --separate-stderr refine-next s1.json --tri t1.json --explore some -o z.json --errors ze.json
+  [ "$status" -eq 2 ]
+  [ "${#lines[@]}" -eq 0 ] && [ "$(echo "$stderr" | wc -l)" -eq 1 ]
+  [[ "$stderr" == *"--explore"* ]]
+  [ ! -e z.json ] && [ ! -e ze.json ]
+}

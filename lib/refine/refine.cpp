@@ -206,6 +206,34 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   }
   r.estimate = weighted_norm2 > 0 ? weighted_error / weighted_norm2 : 0;
 
+  // explore auto: the count moves by one toward the kind of insertion that found more in the previous iteration
+  int explore = opt.explore;
+  if (opt.explore_auto) {
+    const int hi = opt.m / 2, lo = std::min(1, hi);
+    Exploration& x = r.exploration;
+    x.k = std::clamp(opt.m / 4, lo, hi);
+    if (opt.exploration.is_object()) {
+      std::map<int, int> index_of;
+      for (int i = 0; i < n; ++i) index_of[tri.ids[i]] = i;
+      double sum[2] = {0, 0};
+      int count[2] = {0, 0};
+      for (const auto& ins : opt.exploration["insertions"]) {
+        const auto it = index_of.find(ins["id"].get<int>());
+        if (it == index_of.end()) continue;
+        const int kind = ins["explored"].get<bool>() ? 1 : 0;
+        sum[kind] += r.error[it->second] * std::pow(ins["weight"].get<double>(), area_power), ++count[kind];
+      }
+      x.previous = opt.exploration["k"].get<int>();
+      if (count[1] > 0) x.explored_found = sum[1] / count[1];
+      if (count[0] > 0) x.ranked_found = sum[0] / count[0];
+      const int step = count[0] > 0 && count[1] > 0 ? (x.explored_found > x.ranked_found)   ? 1
+                                                      : (x.explored_found < x.ranked_found) ? -1
+                                                                                            : 0
+                                                    : 0;
+      x.k = std::clamp(x.previous + step, lo, hi);
+    }
+    explore = x.k;
+  }
   // 5. Stopping rules that need no insertion.
   if (previous_estimate >= 0 && opt.plateau > 0) {
     const bool flat = previous_estimate > 0 ? (previous_estimate - r.estimate) / previous_estimate < opt.plateau : true;
@@ -306,18 +334,19 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     }
     if (fit) r.inserted.back().features = features[t];
     r.inserted.back().explored = explored;
+    r.inserted.back().weight = weights[t];
     return true;
   };
   // Exploration first: the `explore` largest triangles above the minimum circumradius (by the ranking's weight: solid
   // angle, or the light's energy) are tried before the ranking, whatever their error (the tolerance and the spacing
   // rules still apply). Leave-one-out is measured at the corners; what lies inside a large triangle whose corners
   // predict each other well (a highlight no corner sees) it cannot know.
-  if (opt.explore > 0) {
+  if (explore > 0) {
     std::vector<int> rank_of(nt), by_size(nt);
     for (int k = 0; k < nt; ++k) rank_of[order[k]] = k + 1;
     std::iota(by_size.begin(), by_size.end(), 0);
     std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return weights[a] > weights[b]; });
-    for (int k = 0, left = opt.explore; k < nt && left > 0 && static_cast<int>(r.inserted.size()) < room; ++k)
+    for (int k = 0, left = explore; k < nt && left > 0 && static_cast<int>(r.inserted.size()) < room; ++k)
       if (tri.circumradius_rad[by_size[k]] >= opt.min_radius_rad)
         try_insert(by_size[k], rank_of[by_size[k]], true), --left;
   }
@@ -379,7 +408,13 @@ std::vector<std::pair<std::string, std::string>> stopped_outputs(const json& set
   return files;
 }
 
-json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure) {
+json exploration_to_json(const RefineResult& r) {
+  json ins = json::array();
+  for (const auto& x : r.inserted) ins.push_back({{"id", x.id}, {"explored", x.explored}, {"weight", x.weight}});
+  return {{"k", r.exploration.k}, {"insertions", ins}};
+}
+
+json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure, bool explore_auto) {
   json dirs = json::array(), tris = json::array(), ins = json::array(), skip = json::array();
   for (size_t i = 0; i < tri.ids.size(); ++i) {
     json d{{"id", tri.ids[i]}, {"error", r.error[i]}, {"norm2", r.norm2[i]}};
@@ -424,6 +459,13 @@ json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasur
            {"estimated_relative_error", r.estimate},
            {"plateau_count", r.plateau_count},
            {"stop", r.stop.empty() ? json(nullptr) : json(r.stop)}};
+  if (explore_auto) {
+    const auto& x = r.exploration;
+    auto mean = [](double v) { return std::isnan(v) ? json(nullptr) : json(v); };
+    out["exploration"] = {{"k", x.k},
+                          {"previous_k", x.previous < 0 ? json(nullptr) : json(x.previous)},
+                          {"found", {{"explored", mean(x.explored_found)}, {"ranked", mean(x.ranked_found)}}}};
+  }
   if (measure == ErrorMeasure::loo_fit) {
     json rows = json::array();
     for (const auto& x : r.fit_rows) rows.push_back({x.loo, x.solid_angle, x.energy, x.found});

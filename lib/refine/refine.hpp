@@ -42,6 +42,13 @@ struct RefineOptions {
   // angle, or the light's energy) are tried before the ranking, whatever their error; the tolerance and the spacing
   // rules apply to them as to the ranked ones, and one that fails them is not replaced
   int explore = 0;
+  // explore auto: the count is set each iteration by what the previous iteration's insertions found (each one's
+  // leave-one-out error now, times its triangle's weight to the ranking's power): one more than the previous count
+  // when the explored ones found more on average than the ranked ones, one fewer when less; between 1 and m / 2,
+  // starting from m / 4 (`exploration` is the set's refinement.exploration, which names the previous count and
+  // insertions; null: none, the start)
+  bool explore_auto = false;
+  json exploration;
   double min_radius_rad = 2 * M_PI / 180;  // triangles with a smaller circumradius are not refined
   double tolerance = 0;                    // triangles whose error relative to their images' energy is below
                                            // this are modelled well enough (0: refine while anything is left)
@@ -72,6 +79,14 @@ struct Insertion {
   Vec3 requested = Vec3::Constant(NAN);  // ... in place of this circumcentre
   std::array<double, 3> features{};      // loo-fit: its triangle's corner leave-one-out sum, solid angle, energy
   bool explored = false;                 // chosen for its size (RefineOptions::explore), not its error rank
+  double weight = 0;                     // its triangle's ranking weight (solid angle, or the light's energy)
+};
+
+// explore auto: the count this iteration used and how it was set (previous < 0: the start; a mean is NaN when the
+// previous iteration inserted none of its kind, and the count then stays)
+struct Exploration {
+  int k = 0, previous = -1;
+  double explored_found = NAN, ranked_found = NAN;
 };
 
 struct RefineResult {
@@ -84,6 +99,7 @@ struct RefineResult {
   // model (none while there are fewer than three iterations' insertions: ranked as loo-area2)
   std::vector<ErrorModelRow> fit_rows;
   std::optional<std::array<double, 4>> fit;
+  Exploration exploration;  // explore auto
   std::vector<std::pair<std::array<int, 3>, std::string>> skipped;
   double total_error = 0, total_norm2 = 0;
   // The field's relative error as its own images estimate it, no reference needed: each direction's error and energy
@@ -114,7 +130,10 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
 // A replay source's pool (replay split): a set naming the source entry of each direction.
 DirectionSet read_pool(const std::string& path);
 
-json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure);
+json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasure measure, bool explore_auto);
+// explore auto: what the next iteration's refine-next reads from the set's refinement.exploration (the count used,
+// and each insertion: explored or ranked, its triangle's weight)
+json exploration_to_json(const RefineResult& r);
 // refine-next's files: the set and its triangulation read, the previous inner products (may be missing), and the
 // errors, inner products ("": none) and next set written.
 struct RefineFiles {

@@ -32,12 +32,21 @@ int main(int argc, char** argv) {
   tool.app.add_option("--stats", stats_path,
                       "what the caches saved this run: pairs computed and reused, images read "
                       "and from the analysis cache (rf/refine-stats/1)");
+  std::string explore = "0";
   tool.app
-      .add_option("--explore", opt.explore,
+      .add_option("--explore", explore,
                   "of the m, this many go first to the largest triangles (solid angle, or the light's energy) "
-                  "above --min-radius-deg, whatever their error")
+                  "above --min-radius-deg, whatever their error; auto: m/4 at first, then one more or one fewer "
+                  "(1 to m/2) as the previous iteration's explored insertions found more or less than its ranked "
+                  "ones (each its leave-one-out error now, times its triangle's weight to the ranking's power)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v == "auto" || (!v.empty() && v.find_first_not_of("0123456789") == std::string::npos)
+                       ? std::string()
+                       : std::string("is \"" + v + "\"; expected a count >= 0 or auto");
+          },
+          "COUNT|auto"));
   tool.app.add_option("-m", opt.m, "directions added per iteration")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
@@ -88,6 +97,8 @@ int main(int argc, char** argv) {
   return tool.run(argc, argv, [&] {
     rf::set_exr_threads(0);  // the library reads files in parallel, each on one thread
     opt.min_radius_rad = min_radius_deg * M_PI / 180;
+    opt.explore_auto = explore == "auto";
+    if (!opt.explore_auto) opt.explore = std::stoi(explore);
     opt.measure = rf::parse_error_measure(measure);
     opt.scheme = rf::parse_scheme(scheme);
     if (roi_v.size() == 4) opt.roi = {roi_v[0], roi_v[1], roi_v[2], roi_v[3]};
@@ -151,9 +162,13 @@ int main(int argc, char** argv) {
       prev_estimate = set_doc["refinement"]["estimated_relative_error"].get<double>();
       prev_plateau = set_doc["refinement"]["plateau_count"].get<int>();
     }
+    // explore auto: the previous iteration's count and insertions, recorded in this set by the refine-next that made
+    // it (none in a first set, or one made without auto: the count starts at m / 4)
+    if (opt.explore_auto && set_doc.contains("refinement"))
+      opt.exploration = set_doc["refinement"].value("exploration", rf::json());
     const rf::RefineResult r =
         rf::with_file(set_path, [&] { return rf::refine(set, tri, opt, cache, inner, prev_estimate, prev_plateau); });
-    rf::json errors = rf::errors_to_json(r, tri, opt.measure);
+    rf::json errors = rf::errors_to_json(r, tri, opt.measure, opt.explore_auto);
     errors["set"] = set_path, errors["triangulation"] = tri_path, errors["iteration"] = set.iteration;
     errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     // all three or none: errors and inner products first, the next set (the make target) last
@@ -169,6 +184,7 @@ int main(int argc, char** argv) {
     if (!light_path.empty())
       next["refinement"]["light"] = {
           {"file", light_path}, {"projection", light_proj}, {"rotate_rad", light_rotate_deg * M_PI / 180}};
+    if (opt.explore_auto) next["refinement"]["exploration"] = rf::exploration_to_json(r);
     if (!r.stop.empty()) next["stopped"] = r.stop;
     next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     files.emplace_back(out, rf::manifest_text(out, next, "set"));
