@@ -129,6 +129,17 @@ for scene in $SCENES; do
       | sort | . as $a | [10, 50, 90] | map($a[(($a | length) * . / 100 | floor)] * 100 | round / 100)
       | "  edge angles, \($name) (first seed): p10 \(.[0])° p50 \(.[1])° p90 \(.[2])° (narrow kernel d10% 4.87°, d50% 8.18°)"' "${x#*:}"
   done
+  # EXPLORE=auto: the count of explored insertions each iteration tried, per seed, the mean over each quarter of the
+  # session (refine-next moves it by what the previous iteration's explored and ranked insertions found)
+  if [ "$ex" = auto ]; then
+    line="  explored per iteration of $m (EXPLORE=auto), mean over each quarter of the session:"
+    for seed in $SEEDS; do
+      line="$line seed $seed: $(jq -s -r '[.[] | .exploration.k // empty] as $k | ($k | length / 4 | ceil) as $q
+        | [range(0; $k | length; $q) as $i | $k[$i:$i + $q] | add / length * 10 | round / 10] | map(tostring) | join(" ")' \
+        "$W/adaptive-$scene-$RES-$seed"/iter/*/errors.json);"
+    done
+    echo "$line"
+  fi
   # When to stop: where adaptive.mk's default plateau rule (PLATEAU, PATIENCE) would have stopped each session (they run
   # to 1024 with it off), from the estimate each iteration's errors.json records, and the point-light error there
   read -r pl pa <<<"$(plateau_defaults)"
