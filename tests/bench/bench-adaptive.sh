@@ -12,6 +12,8 @@
 # error of a fixed 1024 field. The references share no direction with any field (the closest pair is printed). Beside
 # the relative SSE (the paper's measure, ruled by the worst directions) the median reference direction's error: what a
 # typical light direction sees. Then refine-next + triangulate per new image at the paper's resolution, 453x224.
+# MAPS and ENVMAPS name other maps (e.g. ENVMAPS=../shared/data/envmaps MAPS="courtyard forest interior night sunrise",
+# maps no choice was made in); SPEED=0 leaves out the speed section.
 # Tables on stdout, CSV in build/bench/.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -24,9 +26,13 @@ ENV_REF_N=${ENV_REF_N:-8000}
 SCENES=${SCENES:-bottle board figure}
 SEEDS=${SEEDS:-1 2 3}
 NS=${NS:-256 512 1024}
-MAPS="city studio sunset"
+# the environment maps (MAPS from the folder ENVMAPS; others may be given, e.g. maps no choice was made in)
+MAPS=${MAPS:-city studio sunset}
 ROTS="0 45 90 135 180 225 270 315"
-ENVMAPS=$ROOT/tests/data/envmaps
+ENVMAPS=${ENVMAPS:-$ROOT/tests/data/envmaps}
+# their truth is kept per reference folder: env/ for the default maps, env-<checksum of the folder and names> else
+ENV_KEY=env
+[ "$ENVMAPS $MAPS" = "$ROOT/tests/data/envmaps city studio sunset" ] || ENV_KEY=env-$(echo "$ENVMAPS $MAPS" | cksum | cut -d' ' -f1)
 mkdir -p "$OUT" "$W"
 . "$ROOT/tests/bench/relit-truth.sh"
 . "$ROOT/tests/bench/plateau.sh"
@@ -49,7 +55,7 @@ evaluate() {  # scene tri images -> "point env_geo env_mean median"
   for m in $MAPS; do for r in $ROTS; do
     "$B/weights" "$T" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$X/w.json"
     "$B/relight" "$X/w.json" --images "$I" -q -o "$X/r.exr"
-    es="$es $("$B/sse-eval" --render "$X/r.exr" --against "$R/env/env-$m-$r.exr" | jq .relative_sse)"
+    es="$es $("$B/sse-eval" --render "$X/r.exr" --against "$R/$ENV_KEY/env-$m-$r.exr" | jq .relative_sse)"
   done; done
   rm -rf "$X"
   echo "$p $(tr ' ' '\n' <<<"$es" | awk 'NF { l += log($1); s += $1; n++ } END { printf "%.6g %.6g", exp(l / n), s / n }') $med"
@@ -64,9 +70,9 @@ for scene in $SCENES; do
     rm -rf "$R"; mkdir -p "$R/images"
     pattern "$REF_N" 1000 "$R/set.json"
     "$B/rig-render" --scene "$scene" --set "$R/set.json" --out-dir "$R/images" --width "$RES" --height "$RES" -q
-    relit_truth "$R/env" "$scene" "$RES" "$ENV_REF_N" 1001
     touch "$R/done"
   fi
+  relit_truth "$R/$ENV_KEY" "$scene" "$RES" "$ENV_REF_N" 1001
   : > "$W/closest.txt"
   for seed in $SEEDS; do
     for n in $NS; do
@@ -99,7 +105,7 @@ for scene in $SCENES; do
   done
   read -r em ex <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE)"' "$W/adaptive-$scene-$RES-${SEEDS%% *}/session.json")"
   echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em; seeds: $SEEDS; mean [min, max] over seeds"
-  echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light against $ENV_REF_N directions relit"
+  echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light in $MAPS ($ENVMAPS) against $ENV_REF_N directions relit"
   printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
     "median f." "(ad.)" ratio "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"
   for n in $NS; do
@@ -122,6 +128,7 @@ for scene in $SCENES; do
   # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
   for x in "adaptive $(( n0 + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \
            "fixed 1024:$W/fixed-$scene-$RES-1024-${SEEDS%% *}/tri.json"; do
+    [ -e "${x#*:}" ] || continue  # NS without 1024
     jq -r --arg name "${x%%:*}" '
       (.vertices | map({(.id | tostring): .dir}) | add) as $d
       | [.triangles[].ids | [[.[0],.[1]], [.[1],.[2]], [.[2],.[0]]][] | sort] | unique
@@ -158,6 +165,8 @@ for scene in $SCENES; do
   echo "$line"
 done
 
+# SPEED=0: the tables only
+[ "${SPEED:-1}" = 0 ] && { echo "CSV: $CSV"; exit 0; }
 # Speed at the paper's resolution: one adaptive bottle session at 453x224, refine-next + triangulate timed at its first
 # and last iterations (wall and CPU), each run twice (A B A B) and the median of the two quoted.
 echo "# refine-next + triangulate at 453x224 (bottle), per new image; paper: 1.9 s per image for the analysis; anchor: bare OpenEXR reads"
