@@ -180,6 +180,7 @@ make -s --no-print-directory -C "$ROOT" build/bench-exr-read
 make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH=453 HEIGHT=224 \
   "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1
 "$B/refine-next" --version > "$A/built-by"
+ex=$(jq -r '.parameters.EXPLORE // "0"' "$A/session.json")  # as the session ran
 for round in 1 2; do
   for j in 1 $((iters - 1)); do
     jj=$(printf %03d $j); pj=$(printf %03d $((j - 1))); nx=$(printf %03d $((j + 1)))
@@ -189,12 +190,12 @@ for round in 1 2; do
       rm -f "$A/cache/analysis/$id.exr.f32"
     done
     ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/r.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
-        -m "$m" --cache iter/$pj/inner.json --analysis-cache cache/analysis --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" --stats "$T/st.json" )
+        -m "$m" --explore "$ex" --cache iter/$pj/inner.json --analysis-cache cache/analysis --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" --stats "$T/st.json" )
     /usr/bin/time -f '%e %U %S' -o "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
     # the floor: the same iteration again with every pair it needs cached (its own inner products): no pixel is read,
     # what is left is the manifests (read, validated, written) and the analysis
     ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/f.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
-        -m "$m" --cache "$T/i.json" --analysis-cache cache/analysis --errors "$T/e2.json" --inner "$T/i2.json" -o "$T/s2.json" )
+        -m "$m" --explore "$ex" --cache "$T/i.json" --analysis-cache cache/analysis --errors "$T/e2.json" --inner "$T/i2.json" -o "$T/s2.json" )
     # the anchor, in the same round: OpenEXR alone decoding the iteration's new images (their ids are consecutive)
     first=$(jq --argjson j "$j" '[.directions[] | select(.iteration == $j) | .id] | min' "$A/iter/$jj/set.json")
     /usr/bin/time -f '%e %U %S' -o "$T/x.time" "$ROOT/build/bench-exr-read" "$A/images" "$first" "$m" 1 >/dev/null
