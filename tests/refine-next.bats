@@ -367,4 +367,6 @@ setup() {
   [ "${#lines[@]}" -eq 0 ] && [ "$(echo "$stderr" | wc -l)" -eq 1 ]
   [[ "$stderr" == *"--explore"* ]]
   [ ! -e z.json ] && [ ! -e ze.json ]
+  run --separate-stderr refine-next s1.json --tri t1.json --explore 99999999999 -o z.json --errors ze.json
+  [ "$status" -eq 2 ] && [ "$(echo "$stderr" | wc -l)" -eq 1 ] && [[ "$stderr" == *"from 0 to 100000"* ]]
 }

@@ -42,9 +42,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Validator(
           [](std::string& v) {
-            return v == "auto" || (!v.empty() && v.find_first_not_of("0123456789") == std::string::npos)
-                       ? std::string()
-                       : std::string("is \"" + v + "\"; expected a count >= 0 or auto");
+            const bool count = !v.empty() && v.size() <= 6 && v.find_first_not_of("0123456789") == std::string::npos &&
+                               std::stoi(v) <= 100000;
+            return v == "auto" || count ? std::string()
+                                        : std::string("is \"" + v + "\"; expected a count from 0 to 100000, or auto");
           },
           "COUNT|auto"));
   tool.app.add_option("-m", opt.m, "directions added per iteration")
