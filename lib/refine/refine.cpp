@@ -179,14 +179,15 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     for (int v : tri.tris[t]) share[v] += weight / 3;
     r.tri_error[t] = e * std::pow(weight, area_power);
   }
+  // each direction's place by id: loo-fit and explore auto look up the previous iteration's insertions
+  std::map<int, int> index_of;
+  for (int i = 0; i < n; ++i) index_of[tri.ids[i]] = i;
   // loo-fit: each insertion of the previous iteration found the error its new direction now has (its leave-one-out
   // error: the field's error there before it was taken); with the earlier rows, the model ranks the triangles
   if (fit) {
     if (opt.history.is_object()) {
       for (const auto& row : opt.history.value("fit", json::object()).value("rows", json::array()))
         r.fit_rows.push_back({row[0].get<double>(), row[1].get<double>(), row[2].get<double>(), row[3].get<double>()});
-      std::map<int, int> index_of;
-      for (int i = 0; i < n; ++i) index_of[tri.ids[i]] = i;
       for (const auto& ins : opt.history["inserted"]) {
         const auto it = index_of.find(ins["id"].get<int>());
         if (it == index_of.end() || !ins.contains("features")) continue;
@@ -213,8 +214,6 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     Exploration& x = r.exploration;
     x.k = std::clamp(opt.m / 4, lo, hi);
     if (opt.exploration.is_object()) {
-      std::map<int, int> index_of;
-      for (int i = 0; i < n; ++i) index_of[tri.ids[i]] = i;
       double sum[2] = {0, 0};
       int count[2] = {0, 0};
       for (const auto& ins : opt.exploration["insertions"]) {
