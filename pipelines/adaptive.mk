@@ -63,6 +63,7 @@ SESSION_VARS := N0 M EXPLORE ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG TOLERANCE 
 FIRST_SET = $(SESSION)/iter/000/set.json
 FIELD_TRI = $(FINAL_TRI)
 FIELD_CAPTURE = $(FINAL_CAPTURE)
+ANALYSIS_ENTRIES = --analysis-cache cache/analysis --box $(BOX)
 include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
 
 # every iteration's side outputs are part of the session

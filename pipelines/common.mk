@@ -56,14 +56,17 @@ in_session = $(patsubst $(SESSION)/%,%,$(1))
 step = $(RF_ROOT)/pipelines/step $(SESSION) $(call in_session,$@) --
 RENDER_FLAGS = --scene $(SCENE) --kernel $(KERNEL) --width $(WIDTH) --height $(HEIGHT)
 # $(call capture,set,image folder,manifest): every image of the set not yet there, then the manifest (written
-# last, so it means all images are there). The rig is one physical thing: captures take its lock.
+# last, so it means all images are there). The rig is one physical thing: captures take its lock. A pipeline whose
+# analysis reads the field's images (adaptive.mk) sets ANALYSIS_ENTRIES: each new image of images/ is then stored
+# as refine-next sees it, so that refine-next does not decode it again.
+analysis_entries = $(if $(filter images,$(1)),$(ANALYSIS_ENTRIES))
 ifeq ($(CAMERA),sim)
-capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) --record $(3)
+capture = flock rig.lock $(BIN)/rig-render $(RENDER_FLAGS) --set $(1) --out-dir $(2) $(call analysis_entries,$(2)) --record $(3)
 else ifeq ($(CAMERA),hdr-sim)
 # the virtual rig's camera alone (no heads: it lights each direction itself), brackets merged with response.json
 hdr_capture = $(BIN)/capture $(1) --no-rig --images $(2) --shots $(if $(filter images,$(2)),shots,$(2)-shots) \
   --camera sim:$(SCENE) --exposures-ms $(EXPOSURES_MS) --min-exposure-ms $(MIN_EXPOSURE_MS) --width $(WIDTH) --height $(HEIGHT)
-capture = $(call hdr_capture,$(1),$(2)) -o $(3)
+capture = $(call hdr_capture,$(1),$(2)) $(call analysis_entries,$(2)) -o $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json
 else ifneq ($(filter rig rig-sim,$(CAMERA)),)
 RIG_CAMERA_ARG := $(if $(filter sim,$(RIG_CAMERA)),sim:$(SCENE),$(RIG_CAMERA))
@@ -71,7 +74,7 @@ RIG_CAMERA_ARG := $(if $(filter sim,$(RIG_CAMERA)),sim:$(SCENE),$(RIG_CAMERA))
 rig_capture = $(BIN)/capture $(1) --images $(2) --shots $(if $(filter images,$(2)),shots,$(2)-shots) --rig rig/rig.json \
   --camera '$(RIG_CAMERA_ARG)' --dmx $(DMX) --keep-alive-s $(KEEP_ALIVE_S) --exposures-ms $(EXPOSURES_MS) \
   --min-exposure-ms $(MIN_EXPOSURE_MS) --width $(WIDTH) --height $(HEIGHT)
-capture = $(call rig_capture,$(1),$(2)) --plan $(patsubst %capture.json,%plan.json,$(3)) -o $(3)
+capture = $(call rig_capture,$(1),$(2)) --plan $(patsubst %capture.json,%plan.json,$(3)) $(call analysis_entries,$(2)) -o $(3)
 CAPTURE_NEEDS := $(SESSION)/response.json $(SESSION)/calibration.json $(SESSION)/rig/rig.json
 else ifneq ($(filter replay:%,$(CAMERA)),)
 # replay: the source is split once into a pool the field is captured from and a held-out reference (REF_FRACTION
@@ -82,7 +85,7 @@ REPLAY_SOURCE := $(abspath $(patsubst replay:%,%,$(CAMERA)))
 REF_FRACTION ?= 0.5
 POOL := $(SESSION)/source/pool.json
 POOL_FLAG := --pool source/pool.json
-capture = flock rig.lock $(BIN)/replay $(REPLAY_SOURCE) --set $(1) --out-dir $(2) --record $(3)
+capture = flock rig.lock $(BIN)/replay $(REPLAY_SOURCE) --set $(1) --out-dir $(2) $(call analysis_entries,$(2)) --record $(3)
 else
 $(error CAMERA=$(CAMERA): expected sim, hdr-sim, rig, rig-sim or replay:PATH)
 endif

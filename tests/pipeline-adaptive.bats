@@ -210,6 +210,24 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   [ ! -e bad.json ]
 }
 
+@test "adaptive.mk: the capture step stores each new image as refine-next sees it; none is decoded twice, the session the same" {
+  adaptive SESSION=c N0=32 ITERATIONS=3 M=8 TOLERANCE=0 BOX=2 >/dev/null 2>&1
+  adaptive SESSION=n N0=32 ITERATIONS=3 M=8 TOLERANCE=0 BOX=2 ANALYSIS_ENTRIES= >/dev/null 2>&1
+  # with the entries every image refine-next reads comes from the cache (no EXR decoded); without them, iteration 0
+  # decodes every image it reads, later ones their new images
+  for j in 000 001 002; do
+    jq -e '.images_read > 0 and .images_from_cache == .images_read' c/cache/stats/$j.json
+    jq -e '.images_from_cache < .images_read' n/cache/stats/$j.json
+  done
+  [ "$(jq .images_from_cache n/cache/stats/000.json)" -eq 0 ]
+  [ "$(ls c/cache/analysis | wc -l)" -eq 56 ]
+  # the same analysis, byte for byte
+  for f in c/iter/*/set.json c/iter/*/errors.json c/iter/*/inner.json c/iter/*/tri.json c/eval/ref.json; do cmp "$f" "n/${f#c/}"; done
+  # the entry a capture stored is the one the analysis would write (its first 40 bytes are the image file's identity: compare the rest)
+  id=$(jq '[.directions[] | select(.iteration == 2) | .id] | last' c/iter/003/set.json)
+  cmp <(tail -c +41 c/cache/analysis/$id.exr.f32) <(tail -c +41 n/cache/analysis/$id.exr.f32)
+}
+
 @test "adaptive.mk CAMERA=rig-sim: iterations and the two-level wide set captured through the rig, each in its plan's order" {
   run make --no-print-directory -f "$ROOT/pipelines/two-level.mk" SESSION=r CAMERA=rig-sim CAL_N=6 CAL_STEP_DEG=15 \
     N0=24 ITERATIONS=2 M=4 TOLERANCE=0 WIDTH=16 HEIGHT=16 REF_N=20 all two-level
@@ -220,6 +238,9 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   jq -e '.ordered.move_s <= .as_given.move_s' r/iter/000/plan.json
   [ "$(ls r/two-level/wide-images | wc -l)" -eq "$(jq '.directions | length' r/two-level/wide.json)" ]
   jq -e '.kernel == "wide" and .frost' "r/two-level/wide-images-shots/$(jq '.directions[0].id' r/two-level/wide.json)/aim.json"
+  # the capture tool stored each merged image of the field for the analysis (not those of the wide set)
+  jq -e '.images_read > 0 and .images_from_cache == .images_read' r/cache/stats/001.json
+  [ "$(ls r/cache/analysis | wc -l)" -eq "$(ls r/images | wc -l)" ]
 }
 
 @test "demo.mk: adaptive against fixed at the same count, on one reference measured once, then the report" {
@@ -247,6 +268,7 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   run --separate-stderr adaptive SESSION=a CAMERA=replay:dense REF_FRACTION=0.3 N0=32 ITERATIONS=4 M=8 TOLERANCE=0 summary
   [ "$status" -eq 0 ] || { echo "$stderr"; return 1; }
   [[ "$output" == *"error      against 150 reference directions held out of the source (REF_FRACTION=0.3; none in the field)"* ]]
+  jq -e '.images_read > 0 and .images_from_cache == .images_read' a/cache/stats/002.json  # replay stored them
   # every image is where the set says it was lit: the final capture moved no request, and its directions are the set's
   jq -n -e --slurpfile c a/iter/004/capture.json --slurpfile s a/iter/004/set.json --slurpfile t a/iter/004/tri.json '
     ($s[0].directions | length) == 64 and all($c[0].images[]; .angle_to_request_rad < 1e-12)

@@ -191,6 +191,7 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       return merge_bracket(bracket_path, read_bracket(bracket_path), response, brightness, &st);
     });
     write_exr(image, img, PixelFormat::float32);
+    req.analysis.store(image, img, PixelFormat::float32);
     ++merged;
     if (st.saturated) clipped.push_back(id);
   }

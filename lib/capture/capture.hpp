@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "field/analysis_cache.hpp"
 #include "sim/camera.hpp"
 
 namespace rf {
@@ -32,7 +33,8 @@ struct CaptureRequest {
   int width = 64, height = 64;  // sim: the frames' size (exec and gphoto2 cameras give their own)
   CameraModel camera_model;
   bool merge = true;
-  bool dry_run = false;  // plan, aim and wait, print each aim: no shutter, no file but the rig state
+  AnalysisEntries analysis;  // each merged image stored as the analysis sees it (capture --analysis-cache)
+  bool dry_run = false;      // plan, aim and wait, print each aim: no shutter, no file but the rig state
 };
 
 // The rig's lock, held while the object lives (flock: released by the kernel when the process ends, however it

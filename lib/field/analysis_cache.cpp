@@ -1,12 +1,15 @@
 #include "field/analysis_cache.hpp"
 
 #include <fcntl.h>
+#include <half.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -33,6 +36,14 @@ bool identity(const std::string& path, Header& h) {
   if (::stat(path.c_str(), &st) != 0) return false;
   h.dev = st.st_dev, h.ino = st.st_ino, h.size = static_cast<uint64_t>(st.st_size);
   h.mtime_ns = static_cast<int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+  return true;
+}
+
+// The header an entry for `path` (as it is now), `roi` and `box` must have; false if the file is not there.
+bool wanted(const std::string& path, const Roi& roi, int box, Header& h) {
+  std::memcpy(h.magic, kMagic, sizeof kMagic);
+  if (!identity(path, h)) return false;
+  h.roi[0] = roi.x, h.roi[1] = roi.y, h.roi[2] = roi.w, h.roi[3] = roi.h, h.box = box;
   return true;
 }
 
@@ -93,6 +104,24 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// The entry for `want` written (atomically) from the image as read from its file; the image as the analysis sees it.
+// Only the attribute the checks need is kept.
+AnalysisImage store(const std::string& path, const std::string& entry, const Header& want, Image source, const Roi& roi,
+                    int box) {
+  const std::string kernel = kernel_of(source);
+  const int source_w = source.width, source_h = source.height;
+  const bool whole = box == 1 && (roi.w == 0 || (roi.x == 0 && roi.y == 0 && roi.w == source_w && roi.h == source_h));
+  Image cropped = whole ? std::move(source) : crop_and_box(source, roi, box, path);  // box 1 of the whole: itself
+  Header h = want;
+  h.source_w = source_w, h.source_h = source_h, h.width = cropped.width, h.height = cropped.height;
+  h.kernel_len = static_cast<int32_t>(kernel.size());
+  std::string head(reinterpret_cast<const char*>(&h), sizeof h);
+  head += kernel;
+  head.append(padded(h.kernel_len) - kernel.size(), '\0');
+  write_parts(entry, {head, {reinterpret_cast<const char*>(cropped.rgb.data()), cropped.rgb.size() * sizeof(float)}});
+  return owned(std::move(cropped), kernel);
+}
+
 }  // namespace
 
 double inner_product(const AnalysisImage& a, const AnalysisImage& b) {
@@ -110,9 +139,7 @@ AnalysisImage read_analysis_image(const std::string& path, const Image* like, co
   if (hit) *hit = false;
   if (cache_dir.empty()) return uncached(path, like, roi, box);
   Header want{};
-  std::memcpy(want.magic, kMagic, sizeof kMagic);
-  if (!identity(path, want)) return uncached(path, like, roi, box);  // names the error
-  want.roi[0] = roi.x, want.roi[1] = roi.y, want.roi[2] = roi.w, want.roi[3] = roi.h, want.box = box;
+  if (!wanted(path, roi, box, want)) return uncached(path, like, roi, box);  // names the error
   const std::string entry = cache_dir + "/" + base_name(path) + ".f32";
 
   AnalysisImage img;
@@ -127,20 +154,25 @@ AnalysisImage read_analysis_image(const std::string& path, const Image* like, co
     if (hit) *hit = true;
     return img;
   }
-  // Missing, stale or cut short: from the EXR, and the entry (re)written. Only the attribute the checks need is kept.
-  Image source = read_field_image(path, like);
-  const std::string kernel = kernel_of(source);
-  const int source_w = source.width, source_h = source.height;
-  const bool whole = box == 1 && (roi.w == 0 || (roi.x == 0 && roi.y == 0 && roi.w == source_w && roi.h == source_h));
-  Image cropped = whole ? std::move(source) : crop_and_box(source, roi, box, path);  // box 1 of the whole: itself
-  Header h = want;
-  h.source_w = source_w, h.source_h = source_h, h.width = cropped.width, h.height = cropped.height;
-  h.kernel_len = static_cast<int32_t>(kernel.size());
-  std::string head(reinterpret_cast<const char*>(&h), sizeof h);
-  head += kernel;
-  head.append(padded(h.kernel_len) - kernel.size(), '\0');
-  write_parts(entry, {head, {reinterpret_cast<const char*>(cropped.rgb.data()), cropped.rgb.size() * sizeof(float)}});
-  return owned(std::move(cropped), kernel);
+  // Missing, stale or cut short: from the EXR, and the entry (re)written
+  return store(path, entry, want, read_field_image(path, like), roi, box);
+}
+
+void store_analysis_image(const std::string& path, const Image& written, PixelFormat format, const Roi& roi, int box,
+                          const std::string& cache_dir) {
+  if (cache_dir.empty()) return;
+  Header want{};
+  if (!wanted(path, roi, box, want)) throw Error(path, "", "is not there: store its analysis entry after writing it");
+  // the pixels as reading the file gives them back: a half image is each float rounded to half
+  Image as_read = written;
+  if (format == PixelFormat::half)
+    for (float& v : as_read.rgb) v = static_cast<float>(half(v));
+  for (const float v : as_read.rgb)
+    if (!std::isfinite(v)) return;  // the analysis reads the EXR and names the pixel
+  std::error_code ec;
+  std::filesystem::create_directories(cache_dir, ec);
+  if (ec) throw Error(cache_dir, "", "cannot create the analysis cache folder: " + ec.message());
+  store(path, cache_dir + "/" + base_name(path) + ".f32", want, std::move(as_read), roi, box);
 }
 
 }  // namespace rf

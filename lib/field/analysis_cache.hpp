@@ -8,6 +8,7 @@
 #include <string>
 
 #include "field/field.hpp"
+#include "image/exr.hpp"
 
 namespace rf {
 
@@ -30,5 +31,22 @@ double inner_product(const AnalysisImage& a, const AnalysisImage& b);
 // `path`, else from the EXR (and the entry is written). `cache_dir` empty: no cache. *hit (if given): from the cache.
 AnalysisImage read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,
                                   const std::string& cache_dir, bool* hit = nullptr);
+
+// The entry read_analysis_image would write for `path` after decoding it, byte for byte, from the image `written` that
+// was just written there in `format`: a capture step that has the pixels in memory stores it, so that the analysis
+// never decodes a new image (at 453x224 a decode costs about as much as the rest of the analysis of that image).
+// Nothing is stored when `cache_dir` is empty or a pixel is not finite (the analysis then reads the EXR and names it).
+void store_analysis_image(const std::string& path, const Image& written, PixelFormat format, const Roi& roi, int box,
+                          const std::string& cache_dir);
+
+// Where a capture step stores its new images for the analysis: refine-next's --analysis-cache, --roi and --box.
+struct AnalysisEntries {
+  std::string dir;  // "": store nothing
+  Roi roi;          // w = 0: the whole image
+  int box = 1;
+  void store(const std::string& path, const Image& written, PixelFormat format) const {
+    store_analysis_image(path, written, format, roi, box, dir);
+  }
+};
 
 }  // namespace rf

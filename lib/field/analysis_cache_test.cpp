@@ -81,6 +81,44 @@ TEST(AnalysisCache, NeverDisagreesWithTheImages) {
   EXPECT_TRUE(hit);
 }
 
+std::string bytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// What a capture step stores from the pixels it wrote is, byte for byte, the entry the analysis writes after decoding
+// the file (float and half files, the whole image and a boxed region), and the analysis then hits it; a non-finite
+// pixel stores nothing (the analysis names it when it decodes the file); an image that is not there is an error.
+TEST(AnalysisCache, StoredAtCaptureIsTheEntryTheAnalysisWrites) {
+  char t[] = "/tmp/rf-cache-XXXXXX";
+  const std::string dir = mkdtemp(t), ours = dir + "/ours", theirs = dir + "/theirs";
+  ::mkdir(ours.c_str(), 0755), ::mkdir(theirs.c_str(), 0755);
+  Image img = ramp(20, 10, 1, "narrow");
+  img.rgb[5] = 1.0e-3f + 1.0e-9f;  // not a half: rounded as the file keeps it
+  img.attrs["id"] = "3";
+  int n = 0;
+  for (const PixelFormat format : {PixelFormat::float32, PixelFormat::half})
+    for (const auto& [roi, box] : {std::pair{Roi{}, 1}, std::pair{Roi{2, 1, 16, 8}, 2}}) {
+      const std::string p = dir + "/" + std::to_string(++n) + ".exr", name = "/" + std::to_string(n) + ".exr.f32";
+      write_exr(p, img, format);
+      store_analysis_image(p, img, format, roi, box, ours);
+      bool hit = true;
+      const AnalysisImage decoded = read_analysis_image(p, nullptr, roi, box, theirs, &hit);
+      ASSERT_FALSE(hit);
+      EXPECT_EQ(bytes(ours + name), bytes(theirs + name)) << n;
+      EXPECT_GT(bytes(ours + name).size(), decoded.size() * sizeof(float));
+      EXPECT_EQ(px(read_analysis_image(p, nullptr, roi, box, ours, &hit)), px(decoded));
+      EXPECT_TRUE(hit) << n;
+    }
+  store_analysis_image(dir + "/1.exr", img, PixelFormat::float32, Roi{}, 1, "");  // no cache: nothing, no error
+  Image bad = img;
+  bad.rgb[7] = 1e5f;  // finite as a float, infinite as a half
+  write_exr(dir + "/9.exr", bad, PixelFormat::half);
+  store_analysis_image(dir + "/9.exr", bad, PixelFormat::half, Roi{}, 1, ours);
+  EXPECT_FALSE(std::ifstream(ours + "/9.exr.f32").good());
+  EXPECT_THROW(store_analysis_image(dir + "/missing.exr", img, PixelFormat::float32, Roi{}, 1, ours), Error);
+}
+
 AnalysisImage held(std::vector<float> v, int w, int h) {
   AnalysisImage a;
   a.width = w, a.height = h;

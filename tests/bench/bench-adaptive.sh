@@ -168,7 +168,8 @@ done
 # SPEED=0: the tables only
 [ "${SPEED:-1}" = 0 ] && { echo "CSV: $CSV"; exit 0; }
 # Speed at the paper's resolution: one adaptive bottle session at 453x224, refine-next + triangulate timed at its first
-# and last iterations (wall and CPU), each run twice (A B A B) and the median of the two quoted.
+# and last iterations (wall and CPU), each run twice (A B A B) and the median of the two quoted: as the session runs
+# them (the capture step stored each new image for the analysis), and without those entries (each new EXR decoded).
 echo "# refine-next + triangulate at 453x224 (bottle), per new image; paper: 1.9 s per image for the analysis; anchor: bare OpenEXR reads"
 A=$W/speed-453x224
 # a session made by another build is made again: its caches (inner products, analysis) may be of another format, and
@@ -176,37 +177,45 @@ A=$W/speed-453x224
 [ "$(cat "$A/built-by" 2>/dev/null)" = "$("$B/refine-next" --version)" ] || rm -rf "$A"
 n0=${n0:-64} m=${m:-16}
 iters=$(( (1024 - n0) / m ))
-make -s --no-print-directory -C "$ROOT" build/bench-exr-read
+make -s --no-print-directory -C "$ROOT" build/bench-exr-read build/bench-analysis-store
 make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH=453 HEIGHT=224 \
   "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1
 "$B/refine-next" --version > "$A/built-by"
 ex=$(jq -r '.parameters.EXPLORE // "0"' "$A/session.json")  # as the session ran
+box=$(jq -r '.parameters.BOX // "1"' "$A/session.json")
 for round in 1 2; do
   for j in 1 $((iters - 1)); do
     jj=$(printf %03d $j); pj=$(printf %03d $((j - 1))); nx=$(printf %03d $((j + 1)))
     T=$(mktemp -d "$W/speed.XXXXXX")
-    # as in the session: the analysis cache holds the images earlier iterations read, not this iteration's new ones
-    for id in $(jq -r --argjson j "$j" '.directions[] | select(.iteration == $j) | .id' "$A/iter/$jj/set.json"); do
-      rm -f "$A/cache/analysis/$id.exr.f32"
-    done
-    ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/r.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
-        -m "$m" --explore "$ex" --cache iter/$pj/inner.json --analysis-cache cache/analysis --errors "$T/e.json" --inner "$T/i.json" -o "$T/s.json" --stats "$T/st.json" )
+    refine() {  # refine-next as the session runs iteration j, timed into $T/$1.time, outputs in $T/$1.*
+      ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/$1.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
+          -m "$m" --explore "$ex" --box "$box" --cache "$2" --analysis-cache cache/analysis --errors "$T/$1.e.json" --inner "$T/$1.i.json" -o "$T/$1.s.json" --stats "$T/$1.st.json" )
+    }
+    # as in the session: the capture step stored the new images (a run below without them has stored them again)
+    refine r iter/$pj/inner.json
     /usr/bin/time -f '%e %U %S' -o "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
+    # without the capture's entries: refine-next decodes each new EXR (and stores its entry, as before)
+    ids=$(jq -r --argjson j "$j" '.directions[] | select(.iteration == $j) | .id' "$A/iter/$jj/set.json")
+    for id in $ids; do rm -f "$A/cache/analysis/$id.exr.f32"; done
+    refine u iter/$pj/inner.json
     # the floor: the same iteration again with every pair it needs cached (its own inner products): no pixel is read,
     # what is left is the manifests (read, validated, written) and the analysis
-    ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/f.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
-        -m "$m" --explore "$ex" --cache "$T/i.json" --analysis-cache cache/analysis --errors "$T/e2.json" --inner "$T/i2.json" -o "$T/s2.json" )
-    # the anchor, in the same round: OpenEXR alone decoding the iteration's new images (their ids are consecutive)
+    refine f "$T/r.i.json"
+    # the anchor, in the same round: OpenEXR alone decoding the iteration's new images (their ids are consecutive);
+    # and what the capture step paid to store them (each image in memory, stored into a folder of its own)
     first=$(jq --argjson j "$j" '[.directions[] | select(.iteration == $j) | .id] | min' "$A/iter/$jj/set.json")
     /usr/bin/time -f '%e %U %S' -o "$T/x.time" "$ROOT/build/bench-exr-read" "$A/images" "$first" "$m" 1 >/dev/null
-    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions) \(.images_from_cache)"' "$T/st.json") $(cat "$T/x.time") $(cat "$T/f.time")" >> "$W/speed.txt.$round"
+    "$ROOT/build/bench-analysis-store" "$A/images" "$first" "$m" "$box" "$T/store" > "$T/c.time"
+    echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions) \(.images_from_cache)"' "$T/r.st.json") $(cat "$T/x.time") $(cat "$T/f.time") $(cat "$T/u.time") $(jq -r '"\(.images_read) \(.images_from_cache)"' "$T/u.st.json") $(cat "$T/c.time")" >> "$W/speed.txt.$round"
     rm -rf "$T"
   done
 done
 for j in 1 $((iters - 1)); do
-  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; f += $17 + $18; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12 }
-    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall); anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image, ratio %.2f; floor, the same run with every pair cached (no pixel read): %.1f ms CPU per new image\n",
-          j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m), m, 1000 * x / k / m, c / x, 1000 * f / k / m }' "$W/speed.txt.1" "$W/speed.txt.2"
+  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; f += $17 + $18; uw += $19 + $5; u += $20 + $21 + $6 + $7; sc += $25; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12; uir = $22; uic = $23 }
+    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall)\n",
+          j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m)
+          printf "    without the entries the capture step stores: %.1f ms CPU per new image (%d images read, %d from the cache); the capture paid %.2f ms CPU per image to store them; anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image; floor, every pair cached: %.1f ms CPU per new image\n",
+          1000 * u / k / m, uir, uic, 1000 * sc / k / m, m, 1000 * x / k / m, 1000 * f / k / m }' "$W/speed.txt.1" "$W/speed.txt.2"
 done
 rm -f "$W/speed.txt.1" "$W/speed.txt.2"
 echo "CSV: $CSV"

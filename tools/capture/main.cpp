@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "capture/capture.hpp"
+#include "cli/analysis_options.hpp"
 #include "cli/tool.hpp"
 #include "core/error.hpp"
 
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   tool.app.add_option("--width", req.width, "sim: pixels")->check(CLI::Range(1, 16384))->capture_default_str();
   tool.app.add_option("--height", req.height, "sim: pixels")->check(CLI::Range(1, 16384))->capture_default_str();
+  rf::add_analysis_cache_options(tool.app, req.analysis);
   tool.app.add_flag("--no-merge", no_merge, "only the brackets (for hdr-merge --calibrate); no images, no manifest");
   tool.app.add_flag("--dry-run", req.dry_run,
                     "plan, aim and wait for each direction and print it: no shutter, no files "

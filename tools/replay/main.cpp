@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "capture/replay.hpp"
+#include "cli/analysis_options.hpp"
 #include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -27,6 +28,8 @@ int main(int argc, char** argv) {
   app.add_option("--id", id, "only this id");
   app.add_option("--out-dir", out_dir, "write <dir>/<id>.exr (linear), skipping those already there");
   app.add_option("--record", record, "capture manifest (rf/capture/1) to write once all are done");
+  rf::AnalysisEntries analysis;
+  rf::add_analysis_cache_options(app, analysis);
   app.add_flag("--strict", strict,
                ".lp: refuse what is otherwise a note (vectors not of unit length, lights just below "
                "the horizon, a count that differs from the entries, missing images)");
@@ -110,6 +113,7 @@ int main(int argc, char** argv) {
         const rf::Image img = rf::replayed_image(src, k, set.ids[i], set.dirs[i], first);
         width = img.width, height = img.height;
         rf::write_exr(path, img, rf::PixelFormat::float32);
+        analysis.store(path, img, rf::PixelFormat::float32);
       }
       imgs.push_back({{"id", set.ids[i]},
                       {"file", path},

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "capture/shoot.hpp"
+#include "cli/analysis_options.hpp"
 #include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
   tool.app.add_option("--kernel-rings", opt.kernel_rings, "quadrature rings over the light's extent")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  rf::AnalysisEntries analysis;
+  rf::add_analysis_cache_options(tool.app, analysis);
   tool.app.add_option("--record", record, "with --set: write this capture manifest (rf/capture/1) once all are done");
   tool.app
       .add_option("--fisheye", fisheye,
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
                    {"convention", "rf-zup"}};
       if (the_id >= 0) img.attrs["id"] = std::to_string(the_id);
       rf::write_exr(path, img, format);
+      analysis.store(path, img, format);
     };
     if (set_path.empty()) {
       if (theta_deg < 0 || out.empty()) throw rf::UsageError("", "give --theta-deg and -o, or --set");
