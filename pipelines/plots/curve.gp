@@ -11,7 +11,13 @@ set logscale y
 set grid
 set key top right
 set datafile missing "?"
-plot for [i = 1:words(names)] sprintf("%s/%s-curve.dat", dir, word(names, i)) using 1:2 with linespoints pt 7 lw 2 lc i \
-       title word(names, i), \
-     for [i = 1:words(names)] sprintf("%s/%s-curve.dat", dir, word(names, i)) using 1:4 with lines dt 2 lw 1 lc i \
-       title sprintf("%s, estimated from its own images", word(names, i))
+# the runs with an estimate (a fixed run and a two-level field have none: "?"), by their place in names
+curve(i) = sprintf("%s/%s-curve.dat", dir, word(names, i))
+estimated = ""
+do for [i = 1:words(names)] {
+  if (system(sprintf("awk '$4 != \"?\" { n++ } END { print n + 0 }' %s", curve(i))) + 0 > 0) { estimated = estimated . " " . i }
+}
+runs = "for [i = 1:words(names)] curve(i) using 1:2 with linespoints pt 7 lw 2 lc i title word(names, i)"
+estimates = "for [k in estimated] curve(k + 0) using 1:4 with lines dt 2 lw 1 lc (k + 0) " . \
+            "title sprintf('%s, estimated from its own images', word(names, k + 0))"
+eval "plot " . runs . (strlen(estimated) > 0 ? ", " . estimates : "")
