@@ -27,6 +27,11 @@ step = $(RF_ROOT)/pipelines/step $(1) $(patsubst $(1)/%,%,$@) --
 
 # --- per run ------------------------------------------------------------------------------------------------
 # $(1) run folder, $(2) name, $(3) final iteration folder (with /)
+# sse-eval's image flags for a run's report evaluations, as its session ran: its box, and its interpolation (a
+# SCHEME=auto session's RBF is fitted to the final field only: every iteration is evaluated barycentric, solid-angle,
+# and the report's Runs table says so)
+eval_flags = --box $(shell jq -r '.parameters.BOX // 1' $(1)/session.json) --scheme $(shell jq -r \
+  '.parameters.SCHEME // "solid-angle" | if . == "auto" then "solid-angle" else . end' $(1)/session.json)
 define run_rules
 $(1)/report/ref-tri.json: $(1)/ref/set.json
 	@mkdir -p $$(@D)
@@ -37,7 +42,7 @@ $(foreach i,$(call iters_of,$(1)),
 $(1)/report/eval/$(notdir $(i:%/=%)).json: $(i)tri.json $(i)capture.json $(1)/ref/capture.json
 	@mkdir -p $$(@D)
 	$$(call step,$(1)) $(BIN)/sse-eval $(patsubst $(1)/%,%,$(i))tri.json --images images --reference ref/set.json \
-	  --reference-images ref/images --box $(shell jq -r '.parameters.BOX // 1' $(1)/session.json) --scheme $(shell jq -r '.parameters.SCHEME // "solid-angle" | if . == "auto" then "solid-angle" else . end' $(1)/session.json) -q \
+	  --reference-images ref/images $(call eval_flags,$(1)) -q \
 	  -o $$(patsubst $(1)/%,%,$$@)
 )
 $(OUT)/data/$(2)-curve.dat: $(foreach i,$(call iters_of,$(1)),$(1)/report/eval/$(notdir $(i:%/=%)).json)
@@ -48,7 +53,7 @@ $(OUT)/data/$(2)-curve.dat: $(foreach i,$(call iters_of,$(1)),$(1)/report/eval/$
 $(1)/report/eval/two-level.json: $(3)tri.json $(1)/two-level/set.json $(1)/ref/capture.json
 	@mkdir -p $$(@D)
 	$$(call step,$(1)) $(BIN)/sse-eval $(patsubst $(1)/%,%,$(3))tri.json --images two-level/images --reference ref/set.json \
-	  --reference-images ref/images --box $(shell jq -r '.parameters.BOX // 1' $(1)/session.json) --scheme $(shell jq -r '.parameters.SCHEME // "solid-angle" | if . == "auto" then "solid-angle" else . end' $(1)/session.json) -q \
+	  --reference-images ref/images $(call eval_flags,$(1)) -q \
 	  --any-kernel -o report/eval/two-level.json
 $(OUT)/data/$(2)-two-level-curve.dat: $(1)/report/eval/two-level.json $(1)/two-level/set.json
 	@mkdir -p $$(@D)

@@ -83,4 +83,8 @@ setup() {
   # the held-out error of the RBF, recomputed by sse-eval from the session's files
   (cd s && sse-eval iter/000/tri.json --images images --rbf scheme.json --reference ref/set.json --reference-images ref/images -o ../e.json)
   close "$(jq .total_sse e.json)" "$(jq .total_sse s/eval/ref.json)" 1e-12
+  # the report evaluates it barycentric (the RBF is the final field's), and its Runs table says so
+  make --no-print-directory -f "$ROOT/pipelines/report.mk" SESSION=s MAPS="$ROOT/tests/data/envmaps/studio.exr" >/dev/null 2>&1
+  jq -e '.scheme == "solid-angle"' s/report/eval/000.json
+  grep -q "interpolated barycentric (solid-angle) at every iteration: the RBF SCHEME=auto fitted is for the final field" s/report/index.html
 }
