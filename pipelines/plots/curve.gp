@@ -11,11 +11,11 @@ set logscale y
 set grid
 set key top right
 set datafile missing "?"
-# the runs with an estimate (a fixed run and a two-level field have none: "?"), by their place in names
+# the runs with an estimate (a fixed run has "?", a two-level field no fourth column), by their place in names
 curve(i) = sprintf("%s/%s-curve.dat", dir, word(names, i))
 estimated = ""
 do for [i = 1:words(names)] {
-  if (system(sprintf("awk '$4 != \"?\" { n++ } END { print n + 0 }' %s", curve(i))) + 0 > 0) { estimated = estimated . " " . i }
+  if (system(sprintf("awk 'NF >= 4 && $4 != \"?\" { n++ } END { print n + 0 }' %s", curve(i))) + 0 > 0) { estimated = estimated . " " . i }
 }
 runs = "for [i = 1:words(names)] curve(i) using 1:2 with linespoints pt 7 lw 2 lc i title word(names, i)"
 estimates = "for [k in estimated] curve(k + 0) using 1:4 with lines dt 2 lw 1 lc (k + 0) " . \
