@@ -211,11 +211,11 @@ for round in 1 2; do
   done
 done
 for j in 1 $((iters - 1)); do
-  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; f += $17 + $18; uw += $19 + $5; u += $20 + $21 + $6 + $7; sc += $25; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12; uir = $22; uic = $23 }
+  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; f += $17 + $18; u += $20 + $21 + $6 + $7; sc += $25; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12; uir = $22; uic = $23 }
     END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall)\n",
           j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m)
-          printf "    without the entries the capture step stores: %.1f ms CPU per new image (%d images read, %d from the cache); the capture paid %.2f ms CPU per image to store them; anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image; floor, every pair cached: %.1f ms CPU per new image\n",
-          1000 * u / k / m, uir, uic, 1000 * sc / k / m, m, 1000 * x / k / m, 1000 * f / k / m }' "$W/speed.txt.1" "$W/speed.txt.2"
+          printf "    without the entries the capture step stores: %.1f ms CPU per new image (%d images read, %d from the cache); the capture paid %.2f ms CPU per image to store them; anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image (ratio to it: %.2f with the entries, %.2f without); floor, every pair cached: %.1f ms CPU per new image\n",
+          1000 * u / k / m, uir, uic, 1000 * sc / k / m, m, 1000 * x / k / m, c / x, u / x, 1000 * f / k / m }' "$W/speed.txt.1" "$W/speed.txt.2"
 done
 rm -f "$W/speed.txt.1" "$W/speed.txt.2"
 echo "CSV: $CSV"
