@@ -173,6 +173,9 @@ bench-adaptive: deps
 # after bench-adaptive (its references and fixed fields): sessions refined for the light they are relit in
 bench-light-aware: deps
 	$(MAKE) --no-print-directory all && tests/bench/bench-light-aware.sh
+# after bench-adaptive (its references, fixed fields and sessions): other patterns of the same n beside the charges
+bench-patterns: deps
+	$(MAKE) --no-print-directory all && tests/bench/bench-patterns.sh
 bench-hdr: deps
 	scripts/install-deps bench
 	$(MAKE) --no-print-directory all build/bench-hdr build/exr-rel && tests/bench/bench-hdr.sh
@@ -238,5 +241,5 @@ print-layers:
 clean:
 	rm -rf bin build
 
-.PHONY: all deps lint format test test-build test-run man install print-layers sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
+.PHONY: all deps lint format test test-build test-run man install print-layers sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-patterns bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)

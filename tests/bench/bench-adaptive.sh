@@ -39,31 +39,6 @@ mkdir -p "$OUT" "$W"
 CSV=$OUT/adaptive.csv
 echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean,point_median" > "$CSV"
 
-# point: relative SSE against the references; env: "geometric arithmetic" means over the 24 lights; median: the
-# median reference direction's SSE on the same scale as the relative SSE (relative SSE x median / mean of the
-# per-direction SSEs): the error of a typical light direction, where the relative SSE is ruled by the worst ones
-point_errors() {  # scene tri images -> "relative median"
-  local R=$W/ref-$1-$RES e
-  e=$("$B/sse-eval" "$2" --images "$3" --reference "$R/set.json" --reference-images "$R/images" -q)
-  jq .closest_reference_deg <<<"$e" >> "$W/closest.txt"
-  jq -r '.relative_sse as $r | [.per_direction[].sse] | sort as $s | "\($r) \($r * $s[length / 2 | floor] / (add / length))"' <<<"$e"
-}
-evaluate() {  # scene tri images -> "point env_geo env_mean median"
-  local R=$W/ref-$1-$RES T=$2 I=$3 X p med es="" e
-  X=$(mktemp -d "$W/eval.XXXXXX")
-  read -r p med <<<"$(point_errors "$1" "$T" "$I")"
-  for m in $MAPS; do for r in $ROTS; do
-    "$B/weights" "$T" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$X/w.json"
-    "$B/relight" "$X/w.json" --images "$I" -q -o "$X/r.exr"
-    es="$es $("$B/sse-eval" --render "$X/r.exr" --against "$R/$ENV_KEY/env-$m-$r.exr" | jq .relative_sse)"
-  done; done
-  rm -rf "$X"
-  echo "$p $(tr ' ' '\n' <<<"$es" | awk 'NF { l += log($1); s += $1; n++ } END { printf "%.6g %.6g", exp(l / n), s / n }') $med"
-}
-stats() {  # values on stdin -> "mean min max"
-  awk '{ s += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%.4g %.4g %.4g", s / NR, lo, hi }'
-}
-
 for scene in $SCENES; do
   R=$W/ref-$scene-$RES
   if [ ! -e "$R/done" ]; then
