@@ -64,6 +64,9 @@ cpu() {  # command... -> its CPU seconds (user + sys) on stdout, its output to /
   awk '{ printf "%.2f", $1 + $2 }' <<<"$t"
 }
 row() { echo "$1,$2,$3,$4,$(tr ' ' , <<<"$5"),$6" >> "$CSV"; }
+sel() {  # pattern column -> that column of the CSV rows of $scene and $n
+  awk -F, -v p="$1" -v sc="$scene" -v n="$n" -v c="$2" '$1 == p && $2 == sc && $4 == n { print $c }' "$CSV"
+}
 
 for scene in $SCENES; do
   [ -e "$W/ref-$scene-$RES/done" ] || { echo "bench-patterns: $W/ref-$scene-$RES: no reference; run make bench-adaptive first" >&2; exit 1; }
@@ -102,7 +105,6 @@ for scene in $SCENES; do
   printf "%-5s | %-18s | %-30s %-6s | %-30s %-6s | %s\n" n pattern "point light" ratio "environment light" ratio "pattern CPU s"
   for n in $NS; do
     for pat in charges jittered "rim jittered" spiral adaptive "adaptive jittered"; do
-      sel() { awk -F, -v p="$1" -v sc="$scene" -v n="$n" -v c="$2" '$1 == p && $2 == sc && $4 == n { print $c }' "$CSV"; }
       read -r pm plo phi <<<"$(sel "$pat" 5 | stats)"
       read -r em elo ehi <<<"$(sel "$pat" 6 | stats)"
       read -r pc _ _ <<<"$(sel charges 5 | stats)"
