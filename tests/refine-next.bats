@@ -140,6 +140,28 @@ setup() {
   jq -e '.iteration == 2 and (.directions | length) == 64 and .stopped' t2.json
 }
 
+@test "refine-next --rim half-row: no new direction lower than sqrt(3)/4 of its triangle's circumradius above the horizon" {
+  # elevation over circumradius, per insertion (floor sqrt(3)/4 = 0.4330127; 1e-12: the lift is exact to rounding)
+  low='map(select((1.5707963267948966 - .theta_rad) < 0.4330127018922193 * .circumradius_rad - 1e-12))'
+  # a golden-angle spiral has flat triangles at the rim (the charges of 64 have none there in their first iteration)
+  fixed-pattern --mode spiral -n 64 -o s.json
+  triangulate s.json -o tri.json
+  rig-render --scene bottle --set s.json --out-dir images --width 24 --height 24
+  refine-next s.json --tri tri.json -m 16 -o h.json --errors h.e.json
+  refine-next s.json --tri tri.json -m 16 --rim half-row -o r.json --errors r.e.json
+  # horizon (the default): some of the 16 are below that floor, on the horizon or just above it; half-row: none
+  jq -e ".inserted | $low | length > 0" h.e.json
+  jq -e ".inserted | $low | length == 0" r.e.json
+  # those it lifted are on the floor, at their circumcentre's azimuth
+  jq -e --slurpfile t tri.json '[.inserted[] | select(.note == "circumcentre lifted to half a row above the horizon")]
+    | length > 0 and all(.[]; . as $i | ($t[0].triangles[] | select(.ids == $i.triangle) | .circumcentre) as $c
+        | ((1.5707963267948966 - $i.theta_rad) - 0.4330127018922193 * $i.circumradius_rad | fabs) < 1e-12
+          and (($i.phi_rad - ($c[1] | atan2(.; $c[0])) + 6.283185307179586) % 6.283185307179586 | . < 1e-9 or . > 6.283185307179586 - 1e-9))' r.e.json >/dev/null
+  run --separate-stderr refine-next s.json --tri tri.json --rim ring -o x.json --errors x.e.json
+  [ "$status" -eq 2 ] && [ ! -e x.json ]
+  [[ "$stderr" == *"--rim"* ]]
+}
+
 @test "refine-next: a triangulation of another set, a missing image" {
   fixed-pattern -n 30 -o other.json
   triangulate other.json -o other-tri.json

@@ -49,6 +49,24 @@ std::string error_measure_name(ErrorMeasure m) {
   return "";
 }
 
+double parse_rim(const std::string& name) {
+  if (name == "horizon") return 0;
+  if (name == "half-row") return std::sqrt(3.0) / 4;
+  throw Error("", "rim", "is \"" + name + "\"; expected horizon or half-row");
+}
+
+bool lift_above_horizon(Vec3& c, double lowest_rad) {
+  if (!(c.z() < std::sin(lowest_rad))) return false;
+  if (c.x() == 0 && c.y() == 0) c.x() = 1;  // straight down: any azimuth, the same one each time
+  c.z() = 0;
+  c.normalize();
+  if (lowest_rad > 0) {
+    c *= std::cos(lowest_rad);
+    c.z() = std::sin(lowest_rad);
+  }
+  return true;
+}
+
 RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
                     const InnerProducts& cache, InnerProducts& inner, double previous_estimate, int previous_plateau) {
   const int n = static_cast<int>(tri.ids.size());
@@ -292,7 +310,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     if (opt.from_pool) {  // the unused source direction nearest the circumcentre (on the horizon if below it), inside
                           // the circumcircle
       Vec3 asked = c;
-      if (asked.z() < 0) asked.z() = 0, asked.normalize();
+      lift_above_horizon(asked, opt.rim_lift * radius);
       int best = -1;
       double best_angle = M_PI;
       for (size_t k = 0; k < pool_open.size(); ++k) {
@@ -311,11 +329,11 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
                             asked});
     } else {
       ++refinable;
-      if (c.z() < 0) {  // a circumcentre below the horizon moves up onto it: the rig lights the upper hemisphere
-        c.z() = 0;
-        c.normalize();
-        note = "circumcentre below the horizon, moved onto it";
-      }
+      // a circumcentre below the horizon moves up onto it (the rig lights the upper hemisphere), or with --rim
+      // half-row up to half a row of its lattice above it
+      if (lift_above_horizon(c, opt.rim_lift * radius))
+        note = opt.rim_lift > 0 ? "circumcentre lifted to half a row above the horizon"
+                                : "circumcentre below the horizon, moved onto it";
       // Too close to a direction inserted in this iteration (the circumcentres of neighbouring, nearly co-circular
       // triangles nearly coincide) or, after moving onto the horizon, to an existing one: take the next triangle.
       for (const auto& ins : r.inserted)
