@@ -16,6 +16,9 @@ MIN_RADIUS_DEG ?= 2
 # it) or half-row (no new direction lower than half a row of its own density above it, where even charges put their
 # lowest ring)
 RIM ?= horizon
+# RING: the start set also has the ring even charges of RING directions put half a row above the horizon (the
+# session's budget; fixed-pattern --horizon-ring, its count a multiple of M), 0: none
+RING ?= 0
 TOLERANCE ?= 0.005
 BUDGET ?= 0
 # stop when the field's estimated relative error (refine-next's, from its own images) fell by less than 0.5% in each
@@ -62,7 +65,7 @@ FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
 PIPELINE := adaptive
-SESSION_VARS := N0 M EXPLORE ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG RIM TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA FISHEYE_EXPOSURES_MS LENS_RADIUS EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
+SESSION_VARS := N0 M EXPLORE ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG RIM RING TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA FISHEYE_EXPOSURES_MS LENS_RADIUS EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
   REF_N REF_SEED REF_FRACTION
 FIRST_SET = $(SESSION)/iter/000/set.json
 FIELD_TRI = $(FINAL_TRI)
@@ -76,7 +79,7 @@ all: $(RENDER) $(EVAL) $(SIDE_OUTPUTS)
 
 $(FIRST_PATTERN): | $(SESSION_JSON)
 	@mkdir -p $(@D)
-	$(step) $(BIN)/fixed-pattern -n $(N0) --seed $(SEED) --kernel $(KERNEL) -o $(call in_session,$@)
+	$(step) $(BIN)/fixed-pattern -n $(N0) --seed $(SEED) --kernel $(KERNEL) $(if $(filter-out 0,$(RING)),--horizon-ring $(RING) --ring-multiple $(M)) -o $(call in_session,$@)
 
 # Per iteration j: capture and triangulate S_j; refine-next writes errors and inner products of j, then S_j+1, as one
 # grouped target: a side output deleted is written again by its step (and what follows is redone, byte-identical).

@@ -51,6 +51,23 @@ load helpers
   jq -en --argjson s "$(jq .pattern.min_nn_rad set.json)" --argjson t "$(jq .pattern.min_nn_rad thomson.json)" '$s / $t > 0.8'
 }
 
+@test "fixed-pattern --horizon-ring: after the N, the ring even charges of that many put half a row above the horizon" {
+  fixed-pattern -n 64 --horizon-ring 1024 --ring-multiple 16 -o set.json
+  # 1024 even directions: spacing 4.82 degrees, the ring at sqrt(3)/4 of it (z 0.0364; the charges': 0.037), 75 fit,
+  # rounded up to 80
+  jq -e '.pattern.horizon_ring | .for == 1024 and .count == 80 and (.z - 0.03644 | fabs) < 1e-4' set.json
+  jq -e '(.directions | length) == 144 and ([.directions[].id] == [range(144)]) and .pattern.count == 64' set.json
+  jq -e '.pattern.horizon_ring.z as $z | all(.directions[64:][]; ((.theta_rad | cos) - $z | fabs) < 1e-12)' set.json
+  # the first 64 are the plain pattern's
+  fixed-pattern -n 64 -o plain.json
+  jq -e --slurpfile p plain.json '.directions[:64] == $p[0].directions' set.json
+  # evenly round: every neighbour pair in azimuth 4.5 degrees apart (360 / 80)
+  jq -e '[.directions[64:][].phi_rad] | sort | [range(1; length) as $i | .[$i] - .[$i - 1]] | all(. - 0.0785398 | fabs < 1e-6)' set.json
+  triangulate set.json -o tri.json
+  run --separate-stderr fixed-pattern -n 64 --horizon-ring -5
+  [ "$status" -eq 2 ]
+}
+
 @test "fixed-pattern: byte-identical for a seed, with one thread or two" {
   RF_THREADS=1 fixed-pattern -n 300 --seed 5 > a.json
   RF_THREADS=2 fixed-pattern -n 300 --seed 5 > b.json

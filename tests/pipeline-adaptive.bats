@@ -142,6 +142,22 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   jq -e '([.inserted[] | select(.explored)] | length) == 0 and (.inserted | length) == 8' x/iter/003/errors.json
 }
 
+@test "adaptive.mk RING and RIM: the start has the horizon ring of the budget; no new direction below half a row" {
+  adaptive SESSION=x N0=48 ITERATIONS=2 M=8 TOLERANCE=0 RING=512 RIM=half-row >/dev/null 2>&1
+  jq -e '.parameters.RING == "512" and .parameters.RIM == "half-row"' x/session.json
+  # 512 even directions put 53 in their ring (z 0.0515), rounded up to 56, a multiple of M
+  jq -e '(.directions | length) == 104 and .pattern.horizon_ring.count == 56' x/iter/000/set.json
+  jq -e '.command | contains("--rim half-row")' x/log/iter/001/set.json.json
+  for j in 000 001; do
+    jq -e 'all(.inserted[]; (1.5707963267948966 - .theta_rad) >= 0.4330127018922193 * .circumradius_rad - 1e-12)' x/iter/$j/errors.json
+  done
+  # the defaults: no ring, the horizon rule
+  adaptive SESSION=d N0=48 ITERATIONS=1 M=8 TOLERANCE=0 >/dev/null 2>&1
+  jq -e '.parameters.RING == "0" and .parameters.RIM == "horizon"' d/session.json
+  jq -e '(.directions | length) == 48 and (.pattern | has("horizon_ring") | not)' d/iter/000/set.json
+  jq -e '.command | contains("--rim horizon")' d/log/iter/001/set.json.json
+}
+
 @test "adaptive.mk two-level: sparse S_0 directions recorded wide, scaled to their narrow neighbourhood" {
   adaptive SESSION=t N0=48 ITERATIONS=3 M=8 TOLERANCE=0 two-level >/dev/null 2>&1
   n=$(jq '.directions | length' t/two-level/wide.json)

@@ -279,4 +279,17 @@ std::vector<Vec3> spiral_hemisphere(int n) {
   }
   return out;
 }
+
+std::vector<Vec3> horizon_ring(int density_n, int multiple) {
+  const double spacing = std::sqrt(4 * M_PI / (std::sqrt(3.0) * density_n));
+  const double elevation = std::sqrt(3.0) / 4 * spacing;
+  const int fit = static_cast<int>(std::ceil(2 * M_PI * std::cos(elevation) / spacing));
+  const int count = (fit + multiple - 1) / multiple * multiple;
+  std::vector<Vec3> out;
+  for (int k = 0; k < count; ++k) {
+    const double phi = 2 * M_PI * (k + 0.5) / count;
+    out.emplace_back(std::cos(elevation) * std::cos(phi), std::cos(elevation) * std::sin(phi), std::sin(elevation));
+  }
+  return out;
+}
 }  // namespace rf

@@ -52,4 +52,10 @@ namespace rf {
 // n directions on the golden-angle spiral over the upper hemisphere (equal-area rings; z from 1 - 1/(2n) down to
 // 1/(2n)): a fast, nearly even set for tests and benchmarks where the charges' equilibrium is not the point.
 std::vector<Vec3> spiral_hemisphere(int n);
+
+// The ring that even charges of `density_n` directions put just above the horizon: spacing s of a regular lattice of
+// that density (sqrt(3)/2 s^2 per direction over 2 pi: 4.82 degrees for 1024), at half a row above the horizon
+// (sqrt(3)/4 s: z 0.037 for 1024), as many as fit at s, rounded up to a multiple of `multiple` (so that a session's
+// counts stay multiples of its m), evenly in azimuth from half a step past phi = 0.
+std::vector<Vec3> horizon_ring(int density_n, int multiple = 1);
 }  // namespace rf

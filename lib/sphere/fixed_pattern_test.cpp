@@ -83,5 +83,30 @@ TEST(FixedPattern, HemisphereSpacingIsEven) {
   EXPECT_GT(p.min_nn_rad, 0.8 * p.mean_nn_rad);
 }
 
+// The ring is the charges' own: their lowest directions (those within half the ring's z of the lowest) number and sit
+// as the ring does, to 5% (measured at 256: z 0.0728 against 0.0738, 38 against 39; at 512, 53 against 56: the charges'
+// lowest row is a little denser than the lattice); at 1024 z 0.0365 (the charges': 0.037).
+TEST(FixedPattern, HorizonRingIsTheChargesLowestRing) {
+  PatternOptions opt;
+  opt.count = 256;
+  const Pattern p = fixed_pattern(opt);
+  double lowest = 1;
+  for (const Vec3& d : p.directions) lowest = std::min(lowest, d.z());
+  const std::vector<Vec3> ring = horizon_ring(256);
+  int in_ring = 0;
+  for (const Vec3& d : p.directions) in_ring += d.z() < lowest + 0.5 * ring[0].z();
+  EXPECT_NEAR(ring[0].z(), lowest, 0.05 * lowest);
+  EXPECT_NEAR(static_cast<double>(ring.size()), in_ring, 0.05 * in_ring);
+  for (const Vec3& d : ring) EXPECT_NEAR(d.norm(), 1, 1e-15);
+  EXPECT_NEAR(horizon_ring(1024)[0].z(), 0.0365, 0.0005);
+  // rounded up to a multiple of m, evenly in azimuth
+  const std::vector<Vec3> r16 = horizon_ring(1024, 16);
+  EXPECT_EQ(r16.size() % 16, 0u);
+  EXPECT_GE(r16.size(), horizon_ring(1024).size());
+  EXPECT_LT(r16.size(), horizon_ring(1024).size() + 16);
+  for (size_t k = 0; k < r16.size(); ++k)
+    EXPECT_NEAR(std::acos(r16[k].dot(r16[(k + 1) % r16.size()])), std::acos(r16[0].dot(r16[1])), 1e-12);
+}
+
 }  // namespace
 }  // namespace rf

@@ -63,7 +63,10 @@ for scene in $SCENES; do
     rm -rf "$A"
     n0=${N0:-$(awk '$1 == "N0" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
     m=${M:-$(awk '$1 == "M" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
-    iters=$(( (1024 - n0) / m ))
+    # RING: the start set's horizon ring (adaptive.mk) adds its count to the start
+    ring=${RING:-$(awk '$1 == "RING" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
+    k=0; [ "$ring" = 0 ] || k=$("$B/fixed-pattern" -n 2 --horizon-ring "$ring" --ring-multiple "$m" | jq .pattern.horizon_ring.count)
+    iters=$(( (1024 - n0 - k) / m ))
     make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" ITERATIONS=$iters \
       TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH="$RES" HEIGHT="$RES" "$A/iter/$(printf %03d $iters)/capture.json" "$A/iter/$(printf %03d $iters)/tri.json" >/dev/null 2>&1
     for j in $(seq 0 $iters); do
@@ -78,8 +81,8 @@ for scene in $SCENES; do
       fi
     done
   done
-  read -r em ex <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE)"' "$W/adaptive-$scene-$RES-${SEEDS%% *}/session.json")"
-  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em; seeds: $SEEDS; mean [min, max] over seeds"
+  read -r em ex rim ring <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE) \(.RIM) \(.RING)"' "$W/adaptive-$scene-$RES-${SEEDS%% *}/session.json")"
+  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em, RIM=$rim, RING=$ring; seeds: $SEEDS; mean [min, max] over seeds"
   echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light in $MAPS ($ENVMAPS) against $ENV_REF_N directions relit"
   printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
     "median f." "(ad.)" ratio "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"
@@ -101,7 +104,7 @@ for scene in $SCENES; do
       "$fd" "$ad" "$(awk -v a="$ad" -v f="$fd" 'BEGIN { printf "%.2f", a / f }')" "$fe [$felo, $fehi]" "$ae [$aelo, $aehi]" "$(awk -v a="$ae" -v f="$fe" 'BEGIN { printf "%.2f", a / f }')" "$fm" "$am"
   done
   # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
-  for x in "adaptive $(( n0 + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \
+  for x in "adaptive $(( n0 + k + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \
            "fixed 1024:$W/fixed-$scene-$RES-1024-${SEEDS%% *}/tri.json"; do
     [ -e "${x#*:}" ] || continue  # NS without 1024
     jq -r --arg name "${x%%:*}" '
@@ -151,7 +154,7 @@ A=$W/speed-453x224
 # refine-next would then recompute every pair, timing what this build never does
 [ "$(cat "$A/built-by" 2>/dev/null)" = "$("$B/refine-next" --version)" ] || rm -rf "$A"
 n0=${n0:-64} m=${m:-16}
-iters=$(( (1024 - n0) / m ))
+iters=$(( (1024 - n0 - ${k:-0}) / m ))
 make -s --no-print-directory -C "$ROOT" build/bench-exr-read build/bench-analysis-store
 make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH=453 HEIGHT=224 \
   "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1

@@ -21,6 +21,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   tool.app.add_option("--charges", opt.charges, "sphere mode: charges on the whole sphere (default 2N)")
       ->check(CLI::Range(2, 2000000));
+  int ring_for = 0, ring_multiple = 1;
+  tool.app
+      .add_option("--horizon-ring", ring_for,
+                  "also the ring that even charges of this many directions put half a row above the horizon (the "
+                  "budget of an adaptive session; 0: none), after the N")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  tool.app.add_option("--ring-multiple", ring_multiple, "the ring's count rounded up to a multiple of this")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   tool.app.add_option("--seed", opt.seed, "pseudo-random start")->capture_default_str();
   tool.app.add_option("--kernel", kernel, "kernel recorded for every direction")->capture_default_str();
   tool.app.add_option("--max-iterations", opt.max_iterations, "optimiser iterations at most")->capture_default_str();
@@ -30,10 +40,14 @@ int main(int argc, char** argv) {
                : mode == "spiral" ? rf::PatternMode::spiral
                                   : rf::PatternMode::hemisphere;
     const rf::Pattern p = rf::fixed_pattern(opt);
+    std::vector<rf::Vec3> dirs = p.directions;
+    const std::vector<rf::Vec3> ring =
+        ring_for > 0 ? rf::horizon_ring(ring_for, ring_multiple) : std::vector<rf::Vec3>{};
+    dirs.insert(dirs.end(), ring.begin(), ring.end());
     rf::DirectionSet set;
-    for (size_t i = 0; i < p.directions.size(); ++i) {
+    for (size_t i = 0; i < dirs.size(); ++i) {
       set.ids.push_back(static_cast<int>(i));
-      set.dirs.push_back(p.directions[i]);
+      set.dirs.push_back(dirs[i]);
       set.kernels.push_back(kernel);
       set.inserted.push_back(0);
     }
@@ -48,6 +62,9 @@ int main(int argc, char** argv) {
                              {"energy", p.energy},
                              {"iterations", p.iterations},
                              {"max_force", p.max_force}});
+    if (!ring.empty())
+      doc["pattern"]["horizon_ring"] = {
+          {"for", ring_for}, {"count", static_cast<int>(ring.size())}, {"z", ring[0].z()}};
     doc["producer"] = rf::producer(tool.name(), tool.args(), {});
     rf::write_manifest(out, doc, "set");
   });
