@@ -14,7 +14,7 @@ M ?= 16
 MIN_RADIUS_DEG ?= 2
 # RIM: where a new direction near the horizon goes (refine-next --rim): horizon (a circumcentre below it moves onto
 # it) or half-row (no new direction lower than half a row of its own density above it, where even charges put their
-# lowest ring)
+# lowest ring; the band below the boundary counts in the weight of the triangle above it)
 RIM ?= horizon
 # RING: the start set also has the ring even charges of RING directions put half a row above the horizon (the
 # session's budget; fixed-pattern --horizon-ring, its count a multiple of M), 0: none

@@ -149,7 +149,11 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   jq -e '(.directions | length) == 104 and .pattern.horizon_ring.count == 56' x/iter/000/set.json
   jq -e '.command | contains("--rim half-row")' x/log/iter/001/set.json.json
   for j in 000 001; do
-    jq -e 'all(.inserted[]; (1.5707963267948966 - .theta_rad) >= 0.4330127018922193 * .circumradius_rad - 1e-12)' x/iter/$j/errors.json
+    # no new direction below sqrt(3)/8 of its triangle's longest edge (refine-next.bats has the rule)
+    jq -e --slurpfile t x/iter/$j/tri.json '($t[0].vertices | map({(.id | tostring): .dir}) | add) as $d
+      | all(.inserted[]; (.triangle | [[.[0], .[1]], [.[1], .[2]], [.[2], .[0]]] | map([$d[.[0] | tostring], $d[.[1] | tostring]]
+          | (.[0][0] * .[1][0] + .[0][1] * .[1][1] + .[0][2] * .[1][2]) | if . > 1 then 1 else . end | acos) | max * 0.21650635094610965) as $f
+        | (1.5707963267948966 - .theta_rad) >= $f - 1e-12)' x/iter/$j/errors.json
   done
   # the defaults: no ring, the horizon rule
   adaptive SESSION=d N0=48 ITERATIONS=1 M=8 TOLERANCE=0 >/dev/null 2>&1

@@ -58,8 +58,9 @@ int main(int argc, char** argv) {
   tool.app
       .add_option("--rim", rim,
                   "where a new direction near the horizon goes: horizon (a circumcentre below it moves onto it) or "
-                  "half-row (none lower than half a row of its lattice above it, sqrt(3)/4 of its triangle's "
-                  "circumradius: where even charges of that density put their lowest ring)")
+                  "half-row (none lower than half a row of its lattice above it, sqrt(3)/8 of its triangle's "
+                  "longest edge, where even charges of that density put their lowest ring; the band below the "
+                  "boundary counts in the weight of the triangle above it)")
       ->capture_default_str()
       ->check(CLI::IsMember({"horizon", "half-row"}));
   tool.app.add_option("--tolerance", opt.tolerance, "triangles whose relative error is below this are done")
