@@ -12,10 +12,6 @@ N0 ?= 64
 ITERATIONS ?= 60
 M ?= 16
 MIN_RADIUS_DEG ?= 2
-# RIM: where a new direction near the horizon goes (refine-next --rim): horizon (a circumcentre below it moves onto
-# it) or half-row (no new direction lower than half a row of its own density above it, where even charges put their
-# lowest ring; the band below the boundary counts in the weight of the triangle above it)
-RIM ?= horizon
 # RING: the start set also has the ring even charges of RING directions put half a row above the horizon (the
 # session's budget; fixed-pattern --horizon-ring, its count a multiple of M), 0: none
 RING ?= 0
@@ -65,7 +61,7 @@ FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
 PIPELINE := adaptive
-SESSION_VARS := N0 M EXPLORE ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG RIM RING TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA FISHEYE_EXPOSURES_MS LENS_RADIUS EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
+SESSION_VARS := N0 M EXPLORE ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG RING TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA FISHEYE_EXPOSURES_MS LENS_RADIUS EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
   REF_N REF_SEED REF_FRACTION
 FIRST_SET = $(SESSION)/iter/000/set.json
 FIELD_TRI = $(FINAL_TRI)
@@ -94,7 +90,7 @@ $(SESSION)/iter/$(2)/tri.json: $(SESSION)/iter/$(2)/set.json
 $(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json $(POOL) $(call refine_history,$(3),$(SESSION)/)
 	@mkdir -p $(SESSION)/iter/$(4) $(SESSION)/cache/stats
 	$(RF_ROOT)/pipelines/step $(SESSION) iter/$(4)/set.json $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
-	  -m $(M) --explore $(EXPLORE) --error $(ERROR_MEASURE) $(refine_light) $(POOL_FLAG) --scheme $(REFINE_SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --rim $(RIM) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
+	  -m $(M) --explore $(EXPLORE) --error $(ERROR_MEASURE) $(refine_light) $(POOL_FLAG) --scheme $(REFINE_SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \
 	  --patience $(PATIENCE) --box $(BOX) --cache iter/$(3)/inner.json $(if $(call refine_history,$(3)),--history $(call refine_history,$(3))) \
 	  --errors iter/$(2)/errors.json --inner iter/$(2)/inner.json -o iter/$(4)/set.json --stats cache/stats/$(2).json
 endef

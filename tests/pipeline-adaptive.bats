@@ -142,24 +142,16 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   jq -e '([.inserted[] | select(.explored)] | length) == 0 and (.inserted | length) == 8' x/iter/003/errors.json
 }
 
-@test "adaptive.mk RING and RIM: the start has the horizon ring of the budget; no new direction below half a row" {
-  adaptive SESSION=x N0=48 ITERATIONS=2 M=8 TOLERANCE=0 RING=512 RIM=half-row >/dev/null 2>&1
-  jq -e '.parameters.RING == "512" and .parameters.RIM == "half-row"' x/session.json
-  # 512 even directions put 53 in their ring (z 0.0515), rounded up to 56, a multiple of M
-  jq -e '(.directions | length) == 104 and .pattern.horizon_ring.count == 56' x/iter/000/set.json
-  jq -e '.command | contains("--rim half-row")' x/log/iter/001/set.json.json
-  for j in 000 001; do
-    # no new direction below sqrt(3)/8 of its triangle's longest edge (refine-next.bats has the rule)
-    jq -e --slurpfile t x/iter/$j/tri.json '($t[0].vertices | map({(.id | tostring): .dir}) | add) as $d
-      | all(.inserted[]; (.triangle | [[.[0], .[1]], [.[1], .[2]], [.[2], .[0]]] | map([$d[.[0] | tostring], $d[.[1] | tostring]]
-          | (.[0][0] * .[1][0] + .[0][1] * .[1][1] + .[0][2] * .[1][2]) | if . > 1 then 1 else . end | acos) | max * 0.21650635094610965) as $f
-        | (1.5707963267948966 - .theta_rad) >= $f - 1e-12)' x/iter/$j/errors.json
-  done
-  # the defaults: no ring, the horizon rule
+@test "adaptive.mk RING: the start has the horizon ring of the budget, a multiple of M" {
+  adaptive SESSION=x N0=48 ITERATIONS=1 M=8 TOLERANCE=0 RING=512 >/dev/null 2>&1
+  jq -e '.parameters.RING == "512"' x/session.json
+  # 512 even directions put 53 in their ring (z 0.0515), rounded up to 56, a multiple of M; the 48 charges first
+  jq -e '(.directions | length) == 104 and .pattern.horizon_ring.count == 56 and .pattern.count == 48' x/iter/000/set.json
+  jq -e '(.directions | length) == 112' x/iter/001/set.json
+  # the default: none
   adaptive SESSION=d N0=48 ITERATIONS=1 M=8 TOLERANCE=0 >/dev/null 2>&1
-  jq -e '.parameters.RING == "0" and .parameters.RIM == "horizon"' d/session.json
+  jq -e '.parameters.RING == "0"' d/session.json
   jq -e '(.directions | length) == 48 and (.pattern | has("horizon_ring") | not)' d/iter/000/set.json
-  jq -e '.command | contains("--rim horizon")' d/log/iter/001/set.json.json
 }
 
 @test "adaptive.mk two-level: sparse S_0 directions recorded wide, scaled to their narrow neighbourhood" {

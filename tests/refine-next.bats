@@ -11,12 +11,6 @@ omega_by_ids='(.vertices | map({(.id | tostring): .dir}) | add) as $d
      | (1 + ($a[0] * $b[0] + $a[1] * $b[1] + $a[2] * $b[2]) + ($b[0] * $c[0] + $b[1] * $c[1] + $b[2] * $c[2]) + ($c[0] * $a[0] + $c[1] * $a[1] + $c[2] * $a[2])) as $den
      | {key: (.ids | map(tostring) | join(",")), value: (2 * atan2($num; $den))}] | from_entries'
 
-# the --rim half-row floor of each triangle of a tri.json, keyed "a,b,c" by its ids: sqrt(3)/8 of its longest edge
-floor_by_ids='(.vertices | map({(.id | tostring): .dir}) | add) as $d
-  | [.triangles[] | {key: (.ids | map(tostring) | join(",")), value: ([[.ids[0], .ids[1]], [.ids[1], .ids[2]], [.ids[2], .ids[0]]]
-     | map([$d[.[0] | tostring], $d[.[1] | tostring]] | (.[0][0] * .[1][0] + .[0][1] * .[1][1] + .[0][2] * .[1][2])
-           | if . > 1 then 1 elif . < -1 then -1 else . end | acos) | max * 0.21650635094610965)}] | from_entries'
-
 setup() {
   cd "$BATS_TEST_TMPDIR"
   fixed-pattern -n 64 -o set.json
@@ -144,37 +138,6 @@ setup() {
   jq -e '.stopped | startswith("no triangle left")' r.json
   refine-next t.json --tri tri.json -o t2.json --errors et2.json
   jq -e '.iteration == 2 and (.directions | length) == 64 and .stopped' t2.json
-}
-
-@test "refine-next --rim half-row: no new direction lower than half a row of its lattice above the horizon" {
-  # the floor of each triangle of tri.json, by ids: sqrt(3)/4 of half its longest edge (sqrt(3)/8 = 0.2165064);
-  # 1e-12: the lift is exact to rounding
-  fixed-pattern --mode spiral -n 64 -o s.json  # a golden-angle spiral has flat triangles at the rim (the charges of 64 have none in their first iteration)
-  triangulate s.json -o tri.json
-  rig-render --scene bottle --set s.json --out-dir images --width 24 --height 24
-  f=$(jq -c "$floor_by_ids" tri.json)
-  low='map(select((1.5707963267948966 - .theta_rad) < $f[.triangle | map(tostring) | join(",")] - 1e-12))'
-  refine-next s.json --tri tri.json -m 16 -o h.json --errors h.e.json
-  refine-next s.json --tri tri.json -m 16 --rim half-row -o r.json --errors r.e.json
-  # horizon (the default): some of the 16 are below that floor, on the horizon or just above it; half-row: none
-  jq -e --argjson f "$f" ".inserted | $low | length > 0" h.e.json
-  jq -e --argjson f "$f" ".inserted | $low | length == 0" r.e.json
-  # those it lifted are on the floor, at their circumcentre's azimuth
-  jq -e --argjson f "$f" --slurpfile t tri.json '[.inserted[] | select(.note == "circumcentre lifted to half a row above the horizon")]
-    | length > 0 and all(.[]; . as $i | ($t[0].triangles[] | select(.ids == $i.triangle) | .circumcentre) as $c
-        | ((1.5707963267948966 - $i.theta_rad) - $f[$i.triangle | map(tostring) | join(",")] | fabs) < 1e-12
-          and (($i.phi_rad - ($c[1] | atan2(.; $c[0])) + 6.283185307179586) % 6.283185307179586 | . < 1e-9 or . > 6.283185307179586 - 1e-9))' r.e.json >/dev/null
-  # the band between the boundary and the horizon is in its edge's triangle's weight (loo-area2: error = corners'
-  # sum x weight^2, the corners' errors the same in both runs): each triangle's weight, its solid angle times
-  # sqrt(half-row error / horizon error), sums to the hemisphere's 2 pi (1e-9: the square root of rounded errors)
-  jq -e --argjson o "$(jq -c "$omega_by_ids" tri.json)" --slurpfile h h.e.json '
-    ($h[0].triangles | map({key: (.ids | map(tostring) | join(",")), value: .error}) | from_entries) as $he
-    | [.triangles[] | (.ids | map(tostring) | join(",")) as $k | $o[$k] * (.error / $he[$k] | sqrt)]
-    | (add - 6.283185307179586 | fabs) < 1e-9' r.e.json
-  jq -e --argjson o "$(jq -c "$omega_by_ids" tri.json)" '[$o[]] | add < 6.2' tri.json >/dev/null  # and the band is not nothing
-  run --separate-stderr refine-next s.json --tri tri.json --rim ring -o x.json --errors x.e.json
-  [ "$status" -eq 2 ] && [ ! -e x.json ]
-  [[ "$stderr" == *"--rim"* ]]
 }
 
 @test "refine-next: a triangulation of another set, a missing image" {

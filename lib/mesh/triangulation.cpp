@@ -189,28 +189,6 @@ double covered_solid_angle(const Triangulation& t) {
   return s;
 }
 
-std::vector<double> band_below_boundary(const Triangulation& t) {
-  std::vector<double> band(t.tris.size(), 0.0);
-  const size_t m = t.boundary.size();
-  if (m < 2) return band;
-  std::map<std::pair<int, int>, int> edge_triangle;
-  for (size_t k = 0; k < t.tris.size(); ++k)
-    for (int e = 0; e < 3; ++e) {
-      const int a = t.tris[k][e], b = t.tris[k][(e + 1) % 3];
-      edge_triangle[{std::min(a, b), std::max(a, b)}] = static_cast<int>(k);
-    }
-  auto on_horizon = [](const Vec3& d) { return Vec3(d.x(), d.y(), 0).normalized(); };
-  for (size_t k = 0; k < m; ++k) {
-    const int a = t.boundary[k], b = t.boundary[(k + 1) % m];
-    const auto it = edge_triangle.find({std::min(a, b), std::max(a, b)});
-    if (a == b || it == edge_triangle.end()) continue;
-    const Vec3 &da = t.dirs[a], &db = t.dirs[b];
-    const Vec3 ha = on_horizon(da), hb = on_horizon(db);
-    band[it->second] += std::abs(solid_angle(da, ha, hb)) + std::abs(solid_angle(da, hb, db));
-  }
-  return band;
-}
-
 std::string triangulation_problem(const Triangulation& t) {
   const long V = static_cast<long>(t.dirs.size());
   std::unordered_map<long, int> directed;  // key a * V + b

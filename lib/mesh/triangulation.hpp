@@ -43,9 +43,4 @@ Triangulation triangulate(const std::vector<int>& ids, const std::vector<Vec3>& 
 // Sum of the solid angles of T (steradians).
 double covered_solid_angle(const Triangulation& t);
 
-// Per triangle of T: the solid angle between the horizon and its boundary edge, if it has one (0 if not): the band
-// the arc rule interpolates along that edge (each boundary edge's quadrilateral down to the horizon, meridians at its
-// ends). With covered_solid_angle, the hemisphere's 2 pi.
-std::vector<double> band_below_boundary(const Triangulation& t);
-
 }  // namespace rf

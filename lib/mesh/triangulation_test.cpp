@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "core/error.hpp"
 #include "mesh/locate.hpp"
 #include "mesh/mesh_checks.hpp"
@@ -46,34 +44,6 @@ TEST(Triangulate, FixedPatternIsValidAndDelaunay) {
   // circumcentre is equidistant from the three corners
   for (size_t i = 0; i < t.tris.size(); ++i)
     for (int v : t.tris[i]) EXPECT_NEAR(angle_between(t.circumcentre[i], t.dirs[v]), t.circumradius_rad[i], 1e-12);
-}
-
-// T and the bands below its boundary edges fill the hemisphere: 2 pi to rounding, for the charges (boundary 2 degrees
-// up), a grid with a ring on the horizon (every band 0), a spiral, and a small cap far above the horizon (the band
-// is most of the hemisphere); each band only on a triangle with a boundary edge.
-TEST(Triangulate, TheBandsBelowTheBoundaryCompleteTheHemisphere) {
-  PatternOptions o;
-  o.count = 128;
-  std::vector<Vec3> cap;
-  for (int k = 0; k < 12; ++k) cap.push_back(dir_from_theta_phi(0.3 + 0.2 * (k % 3), 2 * M_PI * k / 12 + 0.1 * k));
-  for (const auto& d : {fixed_pattern(o).directions, grid(6, 16), spiral_hemisphere(300), cap}) {
-    const Triangulation t = tri(d);
-    const std::vector<double> band = band_below_boundary(t);
-    double sum = 0;
-    for (double b : band) sum += b;
-    EXPECT_NEAR(covered_solid_angle(t) + sum, 2 * M_PI, 1e-12);
-    for (size_t k = 0; k < band.size(); ++k) {
-      EXPECT_GE(band[k], 0);
-      if (band[k] > 0) {
-        int on_boundary = 0;
-        for (int v : t.tris[k]) on_boundary += std::count(t.boundary.begin(), t.boundary.end(), v) > 0;
-        EXPECT_GE(on_boundary, 2);
-      }
-    }
-  }
-  double grid_band = 0;
-  for (double b : band_below_boundary(tri(grid(6, 16)))) grid_band += b;
-  EXPECT_NEAR(grid_band, 0, 1e-12);
 }
 
 // What read_tri refuses: each way a hand edit breaks a valid triangulation (the valid ones pass in

@@ -49,24 +49,6 @@ std::string error_measure_name(ErrorMeasure m) {
   return "";
 }
 
-double parse_rim(const std::string& name) {
-  if (name == "horizon") return 0;
-  if (name == "half-row") return std::sqrt(3.0) / 4;
-  throw Error("", "rim", "is \"" + name + "\"; expected horizon or half-row");
-}
-
-bool lift_above_horizon(Vec3& c, double lowest_rad) {
-  if (!(c.z() < std::sin(lowest_rad))) return false;
-  if (c.x() == 0 && c.y() == 0) c.x() = 1;  // straight down: any azimuth, the same one each time
-  c.z() = 0;
-  c.normalize();
-  if (lowest_rad > 0) {
-    c *= std::cos(lowest_rad);
-    c.z() = std::sin(lowest_rad);
-  }
-  return true;
-}
-
 RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
                     const InnerProducts& cache, InnerProducts& inner, double previous_estimate, int previous_plateau) {
   const int n = static_cast<int>(tri.ids.size());
@@ -183,19 +165,13 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   // and the field's estimated relative error: each direction weighted by a third of its triangles' solid angle (with
   // a target light, by the square of a third of the light's energy over them: what the light-aware ranking weighs)
   std::vector<double> share(n, 0.0), weights(nt);
-  // --rim half-row: the band between the boundary and the horizon (the arc rule's) belongs to the triangle on each
-  // boundary edge, as the light-aware weight already counts it: nothing inserted goes into it, and a band left
-  // outside every triangle would never be refined
-  const std::vector<double> band =
-      opt.rim_lift > 0 && opt.light.empty() ? band_below_boundary(tri) : std::vector<double>();
   std::vector<std::array<double, 3>> features(fit ? nt : 0);  // loo-fit: corner error sum, solid angle, corner energy
   for (int t = 0; t < nt; ++t) {
     double e = 0, s = 0;
     for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
     const double weight =
         !opt.light.empty() ? opt.light[t]
-                           : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]) +
-                                 (band.empty() ? 0 : band[t]);
+                           : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
     weights[t] = weight;
     if (fit) features[t] = {e, weight, s};
     if (loo) s = 3 * mean_norm2;
@@ -307,12 +283,6 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     if (r.tri_relative[t] < opt.tolerance || r.tri_error[t] <= 0) return skip("error below the tolerance");
     Vec3 c = tri.circumcentre[t];
     std::string note;
-    // --rim half-row: the spacing an insertion on this triangle makes is half its longest edge (a flat triangle on
-    // the rim has a circumradius far larger than its edges); no new direction below half a row of that lattice
-    double longest = 0;
-    for (int e = 0; e < 3; ++e)
-      longest = std::max(longest, angle_between(tri.dirs[tri.tris[t][e]], tri.dirs[tri.tris[t][(e + 1) % 3]]));
-    const double lowest = opt.rim_lift * longest / 2;
     const double gap = std::max(opt.min_radius_rad, 0.5 * radius);
     auto far_from_set = [&](const Vec3& d) {
       for (const Vec3& e : set.dirs)
@@ -322,7 +292,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     if (opt.from_pool) {  // the unused source direction nearest the circumcentre (on the horizon if below it), inside
                           // the circumcircle
       Vec3 asked = c;
-      lift_above_horizon(asked, lowest);
+      if (asked.z() < 0) asked.z() = 0, asked.normalize();
       int best = -1;
       double best_angle = M_PI;
       for (size_t k = 0; k < pool_open.size(); ++k) {
@@ -341,11 +311,11 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
                             asked});
     } else {
       ++refinable;
-      // a circumcentre below the horizon moves up onto it (the rig lights the upper hemisphere), or with --rim
-      // half-row up to half a row of its lattice above it
-      if (lift_above_horizon(c, lowest))
-        note = opt.rim_lift > 0 ? "circumcentre lifted to half a row above the horizon"
-                                : "circumcentre below the horizon, moved onto it";
+      if (c.z() < 0) {  // a circumcentre below the horizon moves up onto it: the rig lights the upper hemisphere
+        c.z() = 0;
+        c.normalize();
+        note = "circumcentre below the horizon, moved onto it";
+      }
       // Too close to a direction inserted in this iteration (the circumcentres of neighbouring, nearly co-circular
       // triangles nearly coincide) or, after moving onto the horizon, to an existing one: take the next triangle.
       for (const auto& ins : r.inserted)

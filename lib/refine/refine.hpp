@@ -50,15 +50,11 @@ struct RefineOptions {
   bool explore_auto = false;
   json exploration;
   double min_radius_rad = 2 * M_PI / 180;  // triangles with a smaller circumradius are not refined
-  // Where a new direction near the horizon goes (parse_rim): its elevation at least this times half its triangle's
-  // longest edge, and the band below the boundary counted in the weights. 0 (horizon): only a circumcentre below the
-  // horizon moves, onto it.
-  double rim_lift = 0;
-  double tolerance = 0;  // triangles whose error relative to their images' energy is below
-                         // this are modelled well enough (0: refine while anything is left)
-  int budget = 0;        // images at most (0: no limit)
-  double plateau = 0;    // stop when the field's estimated relative error fell by less than this fraction ...
-  int patience = 5;      // ... in each of this many iterations in a row
+  double tolerance = 0;                    // triangles whose error relative to their images' energy is below
+                                           // this are modelled well enough (0: refine while anything is left)
+  int budget = 0;                          // images at most (0: no limit)
+  double plateau = 0;  // stop when the field's estimated relative error fell by less than this fraction ...
+  int patience = 5;    // ... in each of this many iterations in a row
   // A replay source (refine-next --pool): each new direction is the source direction nearest the circumcentre among
   // those no direction of the set uses, inside the triangle's circumcircle; a triangle with none is not refinable
   // from this source. The pool's directions name their source_id (replay split).
@@ -71,17 +67,6 @@ struct RefineOptions {
   Roi roi;
   int box = 1;
 };
-
-// refine-next --rim: where a new direction near the horizon goes. horizon: a circumcentre below the horizon moves onto
-// it. half-row: no new direction lower than half a row of its own lattice above the horizon: a regular lattice of
-// edge s has rows sqrt(3)/2 s apart and, mirrored, its lowest at sqrt(3)/4 s, where the charges put theirs (1024: z
-// 0.037, 2.1 degrees); s is the spacing the insertion makes, half its triangle's longest edge (a flat triangle on the
-// rim has a circumradius far larger than its edges). The band below the boundary, where nothing is inserted, is the
-// arc rule's, and counts in the solid angle of the triangle on its boundary edge (band_below_boundary).
-double parse_rim(const std::string& name);  // the factor of RefineOptions::rim_lift
-// The direction c raised, at its azimuth, to the elevation `lowest_rad` above the horizon if it is below it
-// (c itself if not); false if it was not moved.
-bool lift_above_horizon(Vec3& c, double lowest_rad);
 
 struct Insertion {
   int id;

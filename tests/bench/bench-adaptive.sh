@@ -81,8 +81,8 @@ for scene in $SCENES; do
       fi
     done
   done
-  read -r em ex rim ring <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE) \(.RIM) \(.RING)"' "$W/adaptive-$scene-$RES-${SEEDS%% *}/session.json")"
-  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em, RIM=$rim, RING=$ring; seeds: $SEEDS; mean [min, max] over seeds"
+  read -r em ex ring <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE) \(.RING // 0)"' "$W/adaptive-$scene-$RES-${SEEDS%% *}/session.json")"
+  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em, RING=$ring; seeds: $SEEDS; mean [min, max] over seeds"
   echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light in $MAPS ($ENVMAPS) against $ENV_REF_N directions relit"
   printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
     "median f." "(ad.)" ratio "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"

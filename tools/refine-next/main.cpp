@@ -17,7 +17,6 @@ int main(int argc, char** argv) {
   std::string set_path, tri_path, out, errors_path, inner_out, cache_path, stats_path, history_path;
   rf::RefineOptions opt;
   double min_radius_deg = 2;
-  std::string rim = "horizon";
   std::string measure = rf::error_measure_name(opt.measure), scheme = rf::scheme_name(opt.scheme);
   std::string light_path, light_proj = "latlong";
   double light_rotate_deg = 0;
@@ -55,14 +54,6 @@ int main(int argc, char** argv) {
   tool.app.add_option("--min-radius-deg", min_radius_deg, "do not refine triangles with a smaller circumradius")
       ->check(CLI::Range(0.0, 90.0))
       ->capture_default_str();
-  tool.app
-      .add_option("--rim", rim,
-                  "where a new direction near the horizon goes: horizon (a circumcentre below it moves onto it) or "
-                  "half-row (none lower than half a row of its lattice above it, sqrt(3)/8 of its triangle's "
-                  "longest edge, where even charges of that density put their lowest ring; the band below the "
-                  "boundary counts in the weight of the triangle above it)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"horizon", "half-row"}));
   tool.app.add_option("--tolerance", opt.tolerance, "triangles whose relative error is below this are done")
       ->check(rf::non_negative())
       ->capture_default_str();
@@ -107,7 +98,6 @@ int main(int argc, char** argv) {
   return tool.run(argc, argv, [&] {
     rf::set_exr_threads(0);  // the library reads files in parallel, each on one thread
     opt.min_radius_rad = min_radius_deg * M_PI / 180;
-    opt.rim_lift = rf::parse_rim(rim);
     opt.explore_auto = explore == "auto";
     if (!opt.explore_auto) opt.explore = std::stoi(explore);
     opt.measure = rf::parse_error_measure(measure);
