@@ -2,7 +2,7 @@
 # make bench-adaptive: the paper's Fig. 7 on the virtual rig, with honest statistics. On bottle, board and figure
 # (narrow kernel, RES x RES):
 #   fixed patterns of n = 256, 512, 1024 directions, one per pattern seed (SEEDS);
-#   adaptive sessions (pipelines/adaptive.mk with its defaults: N0, M, EXPLORE, ERROR_MEASURE; each may be given, e.g.
+#   adaptive sessions (pipelines/adaptive.mk with its defaults: N0, M, EXPLORE, ERROR_MEASURE, RING; each may be given, e.g.
 #   ERROR_MEASURE=loo-fit), one per start seed (SEEDS),
 #   run to 1024 images and evaluated at every iteration;
 # each field against REF_N reference directions of the same scene (point light, relative SSE, sse-eval), and relit in
