@@ -3,7 +3,7 @@
 # (narrow kernel, RES x RES):
 #   fixed patterns of n = 256, 512, 1024 directions, one per pattern seed (SEEDS);
 #   adaptive sessions (pipelines/adaptive.mk with its defaults: N0, M, EXPLORE, ERROR_MEASURE, RING; each may be given, e.g.
-#   ERROR_MEASURE=loo-fit), one per start seed (SEEDS),
+#   ERROR_MEASURE=loo-fit; RING=budget: a session per n, with the ring of n, run to n), one per start seed (SEEDS),
 #   run to 1024 images and evaluated at every iteration;
 # each field against REF_N reference directions of the same scene (point light, relative SSE, sse-eval), and relit in
 # 3 real environment maps x 8 rotations against a field of ENV_REF_N directions relit in the same light (environment
@@ -37,6 +37,9 @@ mkdir -p "$OUT" "$W"
 . "$ROOT/tests/bench/relit-truth.sh"
 . "$ROOT/tests/bench/plateau.sh"
 CSV=$OUT/adaptive.csv
+ring_count() {  # RING M -> the count of the start's horizon ring (0: none)
+  if [ "$1" = 0 ]; then echo 0; else "$B/fixed-pattern" -n 2 --horizon-ring "$1" --ring-multiple "$2" | jq .pattern.horizon_ring.count; fi
+}
 echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean,point_median" > "$CSV"
 
 for scene in $SCENES; do
@@ -58,14 +61,27 @@ for scene in $SCENES; do
       "$B/triangulate" "$S/set.json" -o "$S/tri.json"
       echo "fixed,$scene,$seed,$n,$(evaluate "$scene" "$S/tri.json" "$S/images" | tr ' ' ,)" >> "$CSV"
     done
+    n0=${N0:-$(awk '$1 == "N0" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
+    m=${M:-$(awk '$1 == "M" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
+    # RING: the start set's horizon ring (adaptive.mk) adds its count to the start. RING=budget: for each n of NS a
+    # session of its own, started with the ring of n and run to n, evaluated there (the other lines below need a
+    # session to 1024 and are left out)
+    ring_opt=${RING:-$(awk '$1 == "RING" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
+    if [ "$ring_opt" = budget ]; then
+      for n in $NS; do
+        A=$W/adaptive-$scene-$RES-$seed-ring$n
+        rm -rf "$A"
+        it=$(( (n - n0 - $(ring_count "$n" "$m")) / m ))
+        make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" RING="$n" ITERATIONS=$it \
+          TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH="$RES" HEIGHT="$RES" "$A/iter/$(printf %03d $it)/capture.json" "$A/iter/$(printf %03d $it)/tri.json" >/dev/null 2>&1
+        echo "adaptive,$scene,$seed,$n,$(evaluate "$scene" "$A/iter/$(printf %03d $it)/tri.json" "$A/images" | tr ' ' ,)" >> "$CSV"
+      done
+      continue
+    fi
     # adaptive: the pipeline's own schedule, to 1024 images; evaluated at each iteration (point light) and at NS (both)
     A=$W/adaptive-$scene-$RES-$seed
     rm -rf "$A"
-    n0=${N0:-$(awk '$1 == "N0" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
-    m=${M:-$(awk '$1 == "M" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
-    # RING: the start set's horizon ring (adaptive.mk) adds its count to the start
-    ring=${RING:-$(awk '$1 == "RING" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
-    k=0; [ "$ring" = 0 ] || k=$("$B/fixed-pattern" -n 2 --horizon-ring "$ring" --ring-multiple "$m" | jq .pattern.horizon_ring.count)
+    k=$(ring_count "$ring_opt" "$m")
     iters=$(( (1024 - n0 - k) / m ))
     make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" ITERATIONS=$iters \
       TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH="$RES" HEIGHT="$RES" "$A/iter/$(printf %03d $iters)/capture.json" "$A/iter/$(printf %03d $iters)/tri.json" >/dev/null 2>&1
@@ -81,7 +97,10 @@ for scene in $SCENES; do
       fi
     done
   done
-  read -r em ex ring <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE) \(.RING // 0)"' "$W/adaptive-$scene-$RES-${SEEDS%% *}/session.json")"
+  first=$W/adaptive-$scene-$RES-${SEEDS%% *}
+  [ "$ring_opt" = budget ] && first=$first-ring${NS##* }
+  read -r em ex ring <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE) \(.RING // 0)"' "$first/session.json")"
+  [ "$ring_opt" = budget ] && ring="budget (the ring of each n, run to n)"
   echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em, RING=$ring; seeds: $SEEDS; mean [min, max] over seeds"
   echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light in $MAPS ($ENVMAPS) against $ENV_REF_N directions relit"
   printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
@@ -103,6 +122,7 @@ for scene in $SCENES; do
     printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" "$n" "$fp [$fplo, $fphi]" "$ap [$aplo, $aphi]" "$needr" \
       "$fd" "$ad" "$(awk -v a="$ad" -v f="$fd" 'BEGIN { printf "%.2f", a / f }')" "$fe [$felo, $fehi]" "$ae [$aelo, $aehi]" "$(awk -v a="$ae" -v f="$fe" 'BEGIN { printf "%.2f", a / f }')" "$fm" "$am"
   done
+  [ "$ring_opt" = budget ] && continue
   # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
   for x in "adaptive $(( n0 + k + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \
            "fixed 1024:$W/fixed-$scene-$RES-1024-${SEEDS%% *}/tri.json"; do
@@ -154,7 +174,10 @@ A=$W/speed-453x224
 # refine-next would then recompute every pair, timing what this build never does
 [ "$(cat "$A/built-by" 2>/dev/null)" = "$("$B/refine-next" --version)" ] || rm -rf "$A"
 n0=${n0:-64} m=${m:-16}
-iters=$(( (1024 - n0 - ${k:-0}) / m ))
+# with the schedule of the tables (RING=budget: none)
+ring_opt=${ring_opt:-0}; [ "$ring_opt" = budget ] && ring_opt=0
+export RING=$ring_opt
+iters=$(( (1024 - n0 - $(ring_count "$ring_opt" "$m")) / m ))
 make -s --no-print-directory -C "$ROOT" build/bench-exr-read build/bench-analysis-store
 make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH=453 HEIGHT=224 \
   "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1
