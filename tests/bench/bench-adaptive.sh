@@ -72,9 +72,10 @@ for scene in $SCENES; do
         A=$W/adaptive-$scene-$RES-$seed-ring$n
         rm -rf "$A"
         it=$(( (n - n0 - $(ring_count "$n" "$m")) / m ))
+        L=$A/iter/$(printf %03d $it)
         make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" RING="$n" ITERATIONS=$it \
-          TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH="$RES" HEIGHT="$RES" "$A/iter/$(printf %03d $it)/capture.json" "$A/iter/$(printf %03d $it)/tri.json" >/dev/null 2>&1
-        echo "adaptive,$scene,$seed,$n,$(evaluate "$scene" "$A/iter/$(printf %03d $it)/tri.json" "$A/images" | tr ' ' ,)" >> "$CSV"
+          TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH="$RES" HEIGHT="$RES" "$L/capture.json" "$L/tri.json" >/dev/null 2>&1
+        echo "adaptive,$scene,$seed,$n,$(evaluate "$scene" "$L/tri.json" "$A/images" | tr ' ' ,)" >> "$CSV"
       done
       continue
     fi
@@ -174,10 +175,10 @@ A=$W/speed-453x224
 # refine-next would then recompute every pair, timing what this build never does
 [ "$(cat "$A/built-by" 2>/dev/null)" = "$("$B/refine-next" --version)" ] || rm -rf "$A"
 n0=${n0:-64} m=${m:-16}
-# with the schedule of the tables (RING=budget: none)
-ring_opt=${ring_opt:-0}; [ "$ring_opt" = budget ] && ring_opt=0
-export RING=$ring_opt
-iters=$(( (1024 - n0 - $(ring_count "$ring_opt" "$m")) / m ))
+# the pipeline's default start, whatever RING the tables had: the speed goal is the default's, and this session's
+# folder is kept from run to run
+export RING=0
+iters=$(( (1024 - n0) / m ))
 make -s --no-print-directory -C "$ROOT" build/bench-exr-read build/bench-analysis-store
 make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE=bottle N0="$n0" M="$m" ITERATIONS=$iters TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH=453 HEIGHT=224 \
   "$A/iter/$(printf %03d $iters)/capture.json" >/dev/null 2>&1
