@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -124,14 +125,61 @@ AnalysisImage store(const std::string& path, const std::string& entry, const Hea
 
 }  // namespace
 
+namespace {
+// Four lanes of doubles (two SSE2 registers, or one AVX register where the processor has it): GCC's vector
+// extensions, whose lanes are added and multiplied each on its own, in IEEE order, as a scalar loop would.
+typedef double Lanes4 __attribute__((vector_size(32)));
+typedef float Floats4 __attribute__((vector_size(16)));
+struct Sums {
+  double lane[8];  // plain doubles in memory (a vector type there would need 32-byte alignment)
+};
+
+// The eight lanes of every pair <a, b[k]> over the floats [begin, end) (begin and end multiples of 8), added to
+// s[k]. The lane of float i is i % 8, and each lane's terms are added in the order of i, whatever the blocks.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void add_lanes(const float* x, const float* const* y, size_t pairs, size_t begin, size_t end, Sums* s) {
+  for (size_t k = 0; k < pairs; ++k) {
+    Lanes4 lo, hi;
+    std::memcpy(&lo, s[k].lane, sizeof lo), std::memcpy(&hi, s[k].lane + 4, sizeof hi);
+    const float* yk = y[k];
+    for (size_t i = begin; i < end; i += 8) {
+      Floats4 xa, xb, ya, yb;
+      std::memcpy(&xa, x + i, sizeof xa), std::memcpy(&xb, x + i + 4, sizeof xb);
+      std::memcpy(&ya, yk + i, sizeof ya), std::memcpy(&yb, yk + i + 4, sizeof yb);
+      lo += __builtin_convertvector(xa, Lanes4) * __builtin_convertvector(ya, Lanes4);
+      hi += __builtin_convertvector(xb, Lanes4) * __builtin_convertvector(yb, Lanes4);
+    }
+    std::memcpy(s[k].lane, &lo, sizeof lo), std::memcpy(s[k].lane + 4, &hi, sizeof hi);
+  }
+}
+}  // namespace
+
+void inner_products(const AnalysisImage& a, const std::vector<const AnalysisImage*>& b, double* out) {
+  const size_t n = a.size(), whole = n - n % 8, pairs = b.size();
+  // a block of 2048 floats (8 KiB) of `a` stays in the first-level cache while each partner's block goes by
+  constexpr size_t block = 2048;
+  std::vector<Sums> s(pairs, Sums{});
+  std::vector<const float*> y(pairs);
+  for (size_t k = 0; k < pairs; ++k) {
+    if (b[k]->size() != n) throw Error("", "", "inner product of images of different sizes");
+    y[k] = b[k]->pixels.get();
+  }
+  const float* x = a.pixels.get();
+  for (size_t begin = 0; begin < whole; begin += block)
+    add_lanes(x, y.data(), pairs, begin, std::min(whole, begin + block), s.data());
+  for (size_t k = 0; k < pairs; ++k) {
+    double* l = s[k].lane;
+    for (size_t i = whole; i < n; ++i) l[i - whole] += static_cast<double>(x[i]) * y[k][i];
+    out[k] = ((l[0] + l[1]) + (l[2] + l[3])) + ((l[4] + l[5]) + (l[6] + l[7]));
+  }
+}
+
 double inner_product(const AnalysisImage& a, const AnalysisImage& b) {
-  const float *x = a.pixels.get(), *y = b.pixels.get();
-  const size_t n = a.size(), whole = n - n % 8;
-  double s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  for (size_t i = 0; i < whole; i += 8)
-    for (size_t l = 0; l < 8; ++l) s[l] += static_cast<double>(x[i + l]) * y[i + l];
-  for (size_t i = whole; i < n; ++i) s[i - whole] += static_cast<double>(x[i]) * y[i];
-  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+  double out = 0;
+  inner_products(a, {&b}, &out);
+  return out;
 }
 
 AnalysisImage read_analysis_image(const std::string& path, const Image* like, const Roi& roi, int box,

@@ -6,6 +6,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "field/field.hpp"
 #include "image/exr.hpp"
@@ -26,6 +27,10 @@ struct AnalysisImage {
 // independent sums let the additions overlap (one running sum is a chain of dependent additions) and each carries an
 // eighth of the terms' rounding.
 double inner_product(const AnalysisImage& a, const AnalysisImage& b);
+// out[k] = inner_product(a, *b[k]) for every k, each the same number to the bit, in one pass over `a`: the floats are
+// taken a block at a time, and a's block is multiplied with each b's while it is in the processor's cache, so `a` is
+// read from memory once for all its partners instead of once per pair.
+void inner_products(const AnalysisImage& a, const std::vector<const AnalysisImage*>& b, double* out);
 
 // crop_and_box(read_field_image(path, like), roi, box): from `cache_dir`/<file name>.f32 when that entry matches
 // `path`, else from the EXR (and the entry is written). `cache_dir` empty: no cache. *hit (if given): from the cache.

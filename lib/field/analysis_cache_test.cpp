@@ -154,5 +154,36 @@ TEST(AnalysisCache, InnerProductIsTheSumToRounding) {
   }
 }
 
+// The blocked, vectorised pass gives every pair the number the plain eight-lane loop gives, to the bit: sizes below
+// one block, not a multiple of 8, and several blocks (453x224); a partner listed twice; the image with itself.
+TEST(AnalysisCache, InnerProductsAreThePlainLoopsToTheBit) {
+  auto plain = [](const std::vector<float>& x, const std::vector<float>& y) {
+    const size_t n = x.size(), whole = n - n % 8;
+    double s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    for (size_t i = 0; i < whole; i += 8)
+      for (size_t l = 0; l < 8; ++l) s[l] += static_cast<double>(x[i + l]) * y[i + l];
+    for (size_t i = whole; i < n; ++i) s[i - whole] += static_cast<double>(x[i]) * y[i];
+    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+  };
+  for (const auto& [w, h] : {std::pair{7, 11}, std::pair{1, 2}, std::pair{453, 224}, std::pair{683, 3}}) {
+    const size_t n = static_cast<size_t>(w) * h * 3;
+    uint32_t state = 777;
+    auto next = [&] { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
+    std::vector<std::vector<float>> px(4, std::vector<float>(n));
+    for (auto& p : px)
+      for (auto& v : p) v = static_cast<float>(std::pow(10.0, 8 * next() - 4) * (next() < 0.2 ? -1 : 1));
+    std::vector<AnalysisImage> img;
+    for (const auto& p : px) img.push_back(held(p, w, h));
+    const std::vector<const AnalysisImage*> partners{&img[1], &img[2], &img[0], &img[3], &img[1]};
+    std::vector<double> out(partners.size());
+    inner_products(img[0], partners, out.data());
+    const int want[] = {1, 2, 0, 3, 1};
+    for (size_t k = 0; k < partners.size(); ++k) {
+      EXPECT_EQ(out[k], plain(px[0], px[want[k]])) << w << "x" << h << " partner " << k;
+      EXPECT_EQ(out[k], inner_product(img[0], *partners[k]));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rf

@@ -120,11 +120,19 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     });
     for (size_t j = 0; j < list.size(); ++j) imgs[list[j]] = read[j], r.images_from_cache += hits[j];
     r.images_read = static_cast<int>(list.size());
+    // the missing pairs by their first image (missing is sorted): each group one pass over that image
+    std::vector<size_t> group{0};
+    for (size_t k = 1; k < missing.size(); ++k)
+      if (missing[k].first != missing[k - 1].first) group.push_back(k);
+    group.push_back(missing.size());
     std::vector<double> values(missing.size());
     const size_t threads = static_cast<size_t>(thread_count());
-    in_batches(threads, static_cast<int>(threads), [&](size_t t) {  // one stripe of the pairs per thread
-      for (size_t k = t; k < missing.size(); k += threads)
-        values[k] = inner_product(imgs.at(missing[k].first), imgs.at(missing[k].second));
+    in_batches(threads, static_cast<int>(threads), [&](size_t t) {  // one stripe of the groups per thread
+      for (size_t g = t; g + 1 < group.size(); g += threads) {
+        std::vector<const AnalysisImage*> partners;
+        for (size_t k = group[g]; k < group[g + 1]; ++k) partners.push_back(&imgs.at(missing[k].second));
+        inner_products(imgs.at(missing[group[g]].first), partners, values.data() + group[g]);
+      }
     });
     for (size_t k = 0; k < missing.size(); ++k) inner[missing[k]] = values[k];
   }
