@@ -66,6 +66,11 @@ load helpers
   triangulate set.json -o tri.json
   run --separate-stderr fixed-pattern -n 64 --horizon-ring -5
   [ "$status" -eq 2 ]
+  # a ring for fewer directions than the set has would sit above the set's own lowest row: refused, nothing written
+  run --separate-stderr fixed-pattern -n 64 --horizon-ring 32 -o set.json
+  [ "$status" -eq 2 ]
+  [ "$stderr" = "fixed-pattern: --horizon-ring: is 32, fewer than the 64 directions: give the budget the set grows to (at least N), or 0 (see fixed-pattern --help)" ]
+  jq -e '.pattern.horizon_ring.for == 1024' set.json
 }
 
 @test "fixed-pattern: byte-identical for a seed, with one thread or two" {

@@ -14,7 +14,7 @@
 # typical light direction sees. Then refine-next + triangulate per new image at the paper's resolution, 453x224.
 # MAPS and ENVMAPS name other maps (e.g. ENVMAPS=../shared/data/envmaps MAPS="courtyard forest interior night sunrise",
 # maps no choice was made in); SPEED=0 leaves out the speed section.
-# Tables on stdout, CSV in build/bench/.
+# Tables on stdout, CSV in build/bench/ (in BENCH_WORK when it is given).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 B=$ROOT/bin
@@ -36,7 +36,9 @@ ENV_KEY=env
 mkdir -p "$OUT" "$W"
 . "$ROOT/tests/bench/relit-truth.sh"
 . "$ROOT/tests/bench/plateau.sh"
-CSV=$OUT/adaptive.csv
+# with BENCH_WORK the CSV is kept there, so that runs in two work folders do not overwrite each other's
+CSV=$OUT/adaptive.csv; [ -n "${BENCH_WORK:-}" ] && CSV=$BENCH_WORK/adaptive.csv
+mkdir -p "${CSV%/*}"
 ring_count() {  # RING M -> the count of the start's horizon ring (0: none)
   if [ "$1" = 0 ]; then echo 0; else "$B/fixed-pattern" -n 2 --horizon-ring "$1" --ring-multiple "$2" | jq .pattern.horizon_ring.count; fi
 }

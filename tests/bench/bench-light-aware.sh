@@ -3,7 +3,7 @@
 # refine-next --light), against the fixed patterns of make bench-adaptive in that same light. Per scene (SCENES), map
 # (MAPS, unrotated) and start seed (SEEDS): one session to 1024 images, its relit image at n = 256, 512, 1024 against
 # bench-adaptive's dense reference relit in that light. Uses bench-adaptive's work folder (its references and fixed
-# fields): run make bench-adaptive first. CSV in build/bench/light-aware.csv.
+# fields): run make bench-adaptive first. CSV in build/bench/light-aware.csv (in BENCH_WORK when it is given).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 B=$ROOT/bin
@@ -16,7 +16,9 @@ SEEDS=${SEEDS:-1 2 3}
 NS="256 512 1024"
 ENVMAPS=$ROOT/tests/data/envmaps
 mkdir -p "$OUT"
-CSV=$OUT/light-aware.csv
+# with BENCH_WORK the CSV is kept there, so that runs in two work folders do not overwrite each other's
+CSV=$OUT/light-aware.csv; [ -n "${BENCH_WORK:-}" ] && CSV=$BENCH_WORK/light-aware.csv
+mkdir -p "${CSV%/*}"
 echo "method,scene,map,seed,n,env_relative_sse,session_s" > "$CSV"
 in_light() {  # scene map tri images -> relative SSE against the dense reference relit in the map
   local X

@@ -9,7 +9,7 @@
 #   adaptive     bench-adaptive's session of start seed S at N images, and the same jittered
 # For each: point-light relative SSE and the environment geometric mean over 3 maps x 8 rotations (as bench-adaptive),
 # mean [min, max] over SEEDS, the ratio to the charges, and the CPU seconds the pattern took to make.
-# CSV in build/bench/patterns.csv.
+# CSV in build/bench/patterns.csv (in BENCH_WORK when it is given).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 B=$ROOT/bin
@@ -26,7 +26,9 @@ ENVMAPS=$ROOT/tests/data/envmaps
 ENV_KEY=env
 . "$ROOT/tests/bench/relit-truth.sh"
 mkdir -p "$OUT"
-CSV=$OUT/patterns.csv
+# with BENCH_WORK the CSV is kept there, so that runs in two work folders do not overwrite each other's
+CSV=$OUT/patterns.csv; [ -n "${BENCH_WORK:-}" ] && CSV=$BENCH_WORK/patterns.csv
+mkdir -p "${CSV%/*}"
 echo "pattern,scene,seed,n,point_relative_sse,env_geomean,cpu_s" > "$CSV"
 
 jitter() {  # set deg seed min_theta_deg -> set: every direction with theta above min_theta moved deg away

@@ -30,7 +30,9 @@ ENVMAPS=$ROOT/tests/data/envmaps
 FRACTION=0.3334  # SOURCE_N / 3 held out
 mkdir -p "$OUT" "$W"
 . "$ROOT/tests/bench/relit-truth.sh"
-CSV=$OUT/replay.csv
+# with BENCH_WORK the CSV is kept there, so that runs in two work folders do not overwrite each other's
+CSV=$OUT/replay.csv; [ -n "${BENCH_WORK:-}" ] && CSV=$BENCH_WORK/replay.csv
+mkdir -p "${CSV%/*}"
 echo "method,seed,n,point_relative_sse,env_geomean,point_at_request,env_at_request,wall_s,cpu_s,max_rss_mb" > "$CSV"
 
 SRC=$W/source-$SCENE-$RES

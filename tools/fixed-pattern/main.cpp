@@ -1,5 +1,6 @@
 // fixed-pattern: N light directions on the upper hemisphere from charges at equilibrium (paper section 7).
 #include "cli/tool.hpp"
+#include "core/error.hpp"
 #include "core/manifest.hpp"
 #include "sphere/direction_set.hpp"
 #include "sphere/fixed_pattern.hpp"
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
   tool.app.add_option("--max-iterations", opt.max_iterations, "optimiser iterations at most")->capture_default_str();
   tool.app.add_option("-o,--output", out, "set manifest to write (- = stdout)")->capture_default_str();
   return tool.run(argc, argv, [&] {
+    if (ring_for > 0 && ring_for < opt.count)  // that ring would sit above the set's own lowest row
+      throw rf::UsageError("--horizon-ring", "is " + std::to_string(ring_for) + ", fewer than the " +
+                                                 std::to_string(opt.count) +
+                                                 " directions: give the budget the set grows to (at least N), or 0");
     opt.mode = mode == "sphere"   ? rf::PatternMode::sphere
                : mode == "spiral" ? rf::PatternMode::spiral
                                   : rf::PatternMode::hemisphere;
