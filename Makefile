@@ -90,6 +90,9 @@ build/bench-exr-read: build/tests/bench/bench_exr_read.o
 build/bench-analysis-store: build/tests/bench/bench_analysis_store.o $(LIB)
 	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
+build/bench-analysis-touch: build/tests/bench/bench_analysis_touch.o $(LIB)
+	$(CXX) $(RF_CXXFLAGS) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
 deps:
 	scripts/install-deps
 
@@ -152,7 +155,7 @@ bench: deps
 
 # every table also into build/bench/results.txt (docs/results.md holds the run quoted there)
 RESULTS := build/bench/results.txt
-bench-run: all build/bench-geometry build/bench-exr-read build/bench-analysis-store build/png-diff build/bench-hdr build/exr-rel
+bench-run: all build/bench-geometry build/bench-exr-read build/bench-analysis-store build/bench-analysis-touch build/png-diff build/bench-hdr build/exr-rel
 	@mkdir -p build/bench && echo "# make bench, $$(date -u +%FT%TZ), rf $$(cat build/version), $$(nproc) cores" > $(RESULTS)
 	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE) | tee -a $(RESULTS)
 	tests/bench/bench-field.sh | tee -a $(RESULTS)
