@@ -30,7 +30,10 @@ int main(int argc, char** argv) {
     hits += hit;
   }
   const double map = cpu_since(c0);
-  if (hits != count) return std::fprintf(stderr, "bench-analysis-touch: %d of %d entries missing\n", count - hits, count), 1;
+  if (hits != count) {
+    std::fprintf(stderr, "bench-analysis-touch: %d of %d entries missing\n", count - hits, count);
+    return 1;
+  }
   double pass[2], sum = 0;
   for (double& p : pass) {
     c0 = std::clock();
