@@ -1,14 +1,23 @@
 # Sourced by the benchmarks. relit_truth DIR SCENE RES N SEED: N rendered directions of SCENE (RES x RES) in DIR
 # (set.json, images/, tri.json) relit in each map of MAPS turned by each angle of ROTS, DIR/env-<map>-<rot>.exr: the
-# environment-light reference a field is compared with. Made once (DIR/done). Needs B, W, ENVMAPS, MAPS, ROTS.
+# environment-light reference a field is compared with. Made once (DIR/done). Needs ROOT, B, W, ENVMAPS, MAPS, ROTS.
 # evaluate SCENE TRI IMAGES: a field's errors against W/ref-SCENE-RES (its references and that truth; needs RES, ENV_KEY);
 # stats: mean, min and max of the values on stdin.
-# pattern N SEED OUT: fixed-pattern -n N --seed SEED -o OUT, optimised once per work folder and fixed-pattern binary (W/patterns):
-# the charges take more than half an hour of CPU at 8000, and every scene's references use the same sets
+# pattern N SEED OUT: fixed-pattern -n N --seed SEED -o OUT, optimised once per build tree (build/bench/patterns, shared
+# by every BENCH_WORK) and per version of the code that makes a pattern (a checksum of its sources and the compiler,
+# not of the binary, whose version string changes with every commit): the charges take more than half an hour of CPU
+# at 8000, and every scene's references use the same sets
 pattern() {
-  local c
-  c=$W/patterns/$1-$2-$(cksum < "$B/fixed-pattern" | cut -d' ' -f1).json
-  [ -s "$c" ] || { mkdir -p "$W/patterns" && "$B/fixed-pattern" -n "$1" --seed "$2" -o "$c.tmp" && mv "$c.tmp" "$c"; }
+  local c key t
+  key=$(cat "$ROOT"/lib/sphere/*.cpp "$ROOT"/lib/sphere/*.hpp "$ROOT/tools/fixed-pattern/main.cpp" "$ROOT/lib/core/manifest.cpp" \
+    <(g++ --version) | cksum | cut -d' ' -f1)
+  c=$ROOT/build/bench/patterns/$1-$2-$key.json
+  if [ ! -s "$c" ]; then
+    mkdir -p "${c%/*}"
+    t=$(mktemp "$c.XXXXXX")  # two benches making the same pattern at once each write their own, then rename
+    "$B/fixed-pattern" -n "$1" --seed "$2" -o "$t" || { rm -f "$t"; return 1; }
+    mv "$t" "$c"
+  fi
   cp "$c" "$3"
 }
 relit_truth() {
