@@ -70,6 +70,33 @@ TEST(Manifest, ValidationNamesTheFieldPath) {
   }
 }
 
+// A number JSON cannot hold is refused before anything is written, by its JSON pointer: nested, at the top level of
+// an object, and the document itself; finite documents pass.
+TEST(Manifest, NonFiniteNumbersAreNamedByTheirPointer) {
+  setenv("RF_SCHEMA_DIR", RF_SOURCE_DIR "/schemas", 1);
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  auto field_of = [](const json& doc) {
+    try {
+      manifest_text("x.json", doc, "set");
+    } catch (const Error& e) {
+      return e.field();
+    }
+    return std::string("(none)");
+  };
+  json doc = {{"schema", "rf/set/1"},
+              {"convention", "rf-zup"},
+              {"iteration", 0},
+              {"directions",
+               {{{"id", 0}, {"theta_rad", 0.1}, {"phi_rad", 0.2}}, {{"id", 1}, {"theta_rad", 0.3}, {"phi_rad", 0}}}}};
+  EXPECT_EQ(field_of(doc), "(none)");
+  doc["directions"][1]["phi_rad"] = nan;
+  EXPECT_EQ(field_of(doc), "/directions/1/phi_rad");
+  doc["directions"][1]["phi_rad"] = 0.4;
+  doc["a"] = -inf;
+  EXPECT_EQ(field_of(doc), "/a");
+  EXPECT_EQ(field_of(json(inf)), "/");
+}
+
 TEST(Progress, TimeLeftIsTheMeanTimePerItemTimesWhatRemains) {
   EXPECT_EQ(Progress::time_left(10, 0, 100), "");                  // nothing done yet: no estimate
   EXPECT_EQ(Progress::time_left(10, 25, 100), "about 30 s left");  // 0.4 s each, 75 to go

@@ -112,22 +112,36 @@ json read_manifest(const std::string& path, const std::vector<std::string>& kind
 }
 
 namespace {
-// The first number in doc that is NaN or infinite (JSON has none: it would be written as null), as a JSON pointer.
-std::string non_finite_at(const json& doc, const std::string& at) {
-  if (doc.is_number_float() && !std::isfinite(doc.get<double>())) return at.empty() ? "/" : at;
-  if (doc.is_object())
+// Whether doc holds a number that is NaN or infinite (JSON has none: it would be written as null); *at receives the
+// first one's JSON pointer below doc, built only on the way back from it, so that a document without one costs no
+// strings.
+bool non_finite_at(const json& doc, std::string* at) {
+  if (doc.is_number_float()) {
+    if (std::isfinite(doc.get<double>())) return false;
+    at->clear();
+    return true;
+  }
+  if (doc.is_object()) {
     for (auto it = doc.begin(); it != doc.end(); ++it)
-      if (std::string p = non_finite_at(it.value(), at + "/" + it.key()); !p.empty()) return p;
-  if (doc.is_array())
+      if (non_finite_at(it.value(), at)) {
+        *at = "/" + it.key() + *at;
+        return true;
+      }
+  } else if (doc.is_array()) {
     for (size_t i = 0; i < doc.size(); ++i)
-      if (std::string p = non_finite_at(doc[i], at + "/" + std::to_string(i)); !p.empty()) return p;
-  return "";
+      if (non_finite_at(doc[i], at)) {
+        *at = "/" + std::to_string(i) + *at;
+        return true;
+      }
+  }
+  return false;
 }
 }  // namespace
 
 std::string manifest_text(const std::string& path, const json& doc, const std::string& kind) {
-  if (const std::string at = non_finite_at(doc, ""); !at.empty())
-    throw Error(path, at, "is not a finite number (an input or option out of range?); nothing written");
+  if (std::string at; non_finite_at(doc, &at))
+    throw Error(path, at.empty() ? "/" : at,
+                "is not a finite number (an input or option out of range?); nothing written");
   with_file(path, [&] { validate(doc, kind); });
   return doc.dump(1) + "\n";
 }
