@@ -2,7 +2,7 @@
 // on, as refine-next maps them from CACHE), then the inner products of consecutive entries, twice. The first pass
 // touches every page of every entry for the first time in this process; the second pass does the same arithmetic on
 // pages already touched, so the difference is what the machine charges for a page first touched (on this project's
-// virtual machines about 2 us per 4 KiB page; a few tenths of that on bare hardware).
+// virtual machines about 1.4 us per 4 KiB page).
 //   bench-analysis-touch DIR FIRST_ID COUNT CACHE   prints CPU seconds: mapping, first pass, second pass
 #include <cstdio>
 #include <cstdlib>
