@@ -42,7 +42,7 @@ mkdir -p "${CSV%/*}"
 ring_count() {  # RING M -> the count of the start's horizon ring (0: none)
   if [ "$1" = 0 ]; then echo 0; else "$B/fixed-pattern" -n 2 --horizon-ring "$1" --ring-multiple "$2" | jq .pattern.horizon_ring.count; fi
 }
-echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean,point_median" > "$CSV"
+echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean,point_median$(printf ',env_%s' $MAPS)" > "$CSV"
 
 for scene in $SCENES; do
   R=$W/ref-$scene-$RES
@@ -125,6 +125,19 @@ for scene in $SCENES; do
     printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" "$n" "$fp [$fplo, $fphi]" "$ap [$aplo, $aphi]" "$needr" \
       "$fd" "$ad" "$(awk -v a="$ad" -v f="$fd" 'BEGIN { printf "%.2f", a / f }')" "$fe [$felo, $fehi]" "$ae [$aelo, $aehi]" "$(awk -v a="$ae" -v f="$fe" 'BEGIN { printf "%.2f", a / f }')" "$fm" "$am"
   done
+  # each map on its own (its rotations' geometric mean, the mean over the seeds): a low sun or a high one weighs there
+  line="  per map, environment light adaptive / fixed at n = ${NS// / \/ }:"
+  c=9
+  for mp in $MAPS; do
+    line="$line $mp"
+    for n in $NS; do
+      line="$line $(awk -F, -v sc="$scene" -v n="$n" -v c="$c" '$2 == sc && $4 == n && $c != "" { s[$1] += $c; k[$1]++ }
+        END { printf "%.2f", (s["adaptive"] / k["adaptive"]) / (s["fixed"] / k["fixed"]) }' "$CSV")"
+      [ "$n" = "${NS##* }" ] || line="$line /"
+    done
+    c=$((c + 1)); line="$line;"
+  done
+  echo "$line"
   [ "$ring_opt" = budget ] && continue
   # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
   for x in "adaptive $(( n0 + k + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \

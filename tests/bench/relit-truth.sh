@@ -1,7 +1,8 @@
 # Sourced by the benchmarks. relit_truth DIR SCENE RES N SEED: N rendered directions of SCENE (RES x RES) in DIR
 # (set.json, images/, tri.json) relit in each map of MAPS turned by each angle of ROTS, DIR/env-<map>-<rot>.exr: the
 # environment-light reference a field is compared with. Made once (DIR/done). Needs ROOT, B, W, ENVMAPS, MAPS, ROTS.
-# evaluate SCENE TRI IMAGES: a field's errors against W/ref-SCENE-RES (its references and that truth; needs RES, ENV_KEY);
+# evaluate SCENE TRI IMAGES: a field's errors against W/ref-SCENE-RES (its references and that truth; needs RES, ENV_KEY),
+# then each map's geometric mean over its rotations, in the order of MAPS;
 # stats: mean, min and max of the values on stdin.
 # pattern N SEED OUT: fixed-pattern -n N --seed SEED -o OUT, optimised once per build tree (build/bench/patterns, shared
 # by every BENCH_WORK) and per version of the code that makes a pattern (a checksum of its sources and the compiler,
@@ -42,17 +43,20 @@ point_errors() {  # scene tri images -> "relative median"
   jq .closest_reference_deg <<<"$e" >> "$W/closest.txt"
   jq -r '.relative_sse as $r | [.per_direction[].sse] | sort as $s | "\($r) \($r * $s[length / 2 | floor] / (add / length))"' <<<"$e"
 }
-evaluate() {  # scene tri images -> "point env_geo env_mean median"
+evaluate() {  # scene tri images -> "point env_geo env_mean median" and the geometric mean of each map's rotations
   local R=$W/ref-$1-$RES T=$2 I=$3 X p med es="" e
   X=$(mktemp -d "$W/eval.XXXXXX")
   read -r p med <<<"$(point_errors "$1" "$T" "$I")"
   for m in $MAPS; do for r in $ROTS; do
     "$B/weights" "$T" --map "$ENVMAPS/$m.exr" --rotate-deg "$r" -q -o "$X/w.json"
     "$B/relight" "$X/w.json" --images "$I" -q -o "$X/r.exr"
-    es="$es $("$B/sse-eval" --render "$X/r.exr" --against "$R/$ENV_KEY/env-$m-$r.exr" | jq .relative_sse)"
+    es="$es $m $("$B/sse-eval" --render "$X/r.exr" --against "$R/$ENV_KEY/env-$m-$r.exr" | jq .relative_sse)"
   done; done
   rm -rf "$X"
-  echo "$p $(tr ' ' '\n' <<<"$es" | awk 'NF { l += log($1); s += $1; n++ } END { printf "%.6g %.6g", exp(l / n), s / n }') $med"
+  # es: "map sse map sse ...": all the lights together, then each map's own
+  echo "$p $(awk '{ for (i = 2; i <= NF; i += 2) { l += log($i); s += $i; n++ } } END { printf "%.6g %.6g", exp(l / n), s / n }' <<<"$es") $med" \
+    "$(awk '{ for (i = 1; i < NF; i += 2) { if (!($i in l)) o[++k] = $i; l[$i] += log($(i + 1)); c[$i]++ } }
+      END { for (j = 1; j <= k; j++) printf "%s%.6g", (j > 1 ? " " : ""), exp(l[o[j]] / c[o[j]]) }' <<<"$es")"
 }
 stats() {  # values on stdin -> "mean min max"
   awk '{ s += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%.4g %.4g %.4g", s / NR, lo, hi }'
