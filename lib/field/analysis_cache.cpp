@@ -68,6 +68,24 @@ AnalysisImage uncached(const std::string& path, const Image* like, const Roi& ro
   return owned(crop_and_box(source, roi, box, path), kernel_of(source));
 }
 
+// Whether the header `g` of an entry of `len` bytes is one for `want` and the entry is whole.
+bool entry_ok(const Header& g, const Header& want, size_t len) {
+  if (std::memcmp(g.magic, kMagic, sizeof kMagic) != 0 || g.dev != want.dev || g.ino != want.ino ||
+      g.size != want.size || g.mtime_ns != want.mtime_ns || std::memcmp(g.roi, want.roi, sizeof want.roi) != 0 ||
+      g.box != want.box || g.width <= 0 || g.height <= 0 || g.kernel_len < 0 || g.kernel_len >= 4096)
+    return false;
+  const size_t floats = static_cast<size_t>(g.width) * g.height * 3;
+  return len == sizeof(Header) + padded(g.kernel_len) + floats * sizeof(float);  // not cut short or padded
+}
+
+// The checks read_field_image makes against `like`, on an entry's recorded source size and kernel.
+bool like_ok(const Header& g, const std::string& kernel, const Image* like) {
+  if (!like) return true;
+  const auto k = like->attrs.find("kernel");
+  return g.source_w == like->width && g.source_h == like->height &&
+         (kernel.empty() || k == like->attrs.end() || k->second == kernel);
+}
+
 // The entry mapped, if it is one for `want` and whole; else nothing.
 bool map_entry(const std::string& entry, const Header& want, AnalysisImage* out, Header* got) {
   const int fd = ::open(entry.c_str(), O_RDONLY | O_CLOEXEC);
@@ -84,12 +102,7 @@ bool map_entry(const std::string& entry, const Header& want, AnalysisImage* out,
   std::shared_ptr<void> map(base, [len](void* p) { ::munmap(p, len); });
   std::memcpy(got, base, sizeof *got);
   const Header& g = *got;
-  if (std::memcmp(g.magic, kMagic, sizeof kMagic) != 0 || g.dev != want.dev || g.ino != want.ino ||
-      g.size != want.size || g.mtime_ns != want.mtime_ns || std::memcmp(g.roi, want.roi, sizeof want.roi) != 0 ||
-      g.box != want.box || g.width <= 0 || g.height <= 0 || g.kernel_len < 0 || g.kernel_len >= 4096)
-    return false;
-  const size_t floats = static_cast<size_t>(g.width) * g.height * 3;
-  if (len != sizeof(Header) + padded(g.kernel_len) + floats * sizeof(float)) return false;  // cut short or padded
+  if (!entry_ok(g, want, len)) return false;
   const char* bytes = static_cast<const char*>(base);
   out->width = g.width, out->height = g.height;
   out->kernel.assign(bytes + sizeof(Header), static_cast<size_t>(g.kernel_len));
@@ -97,6 +110,17 @@ bool map_entry(const std::string& entry, const Header& want, AnalysisImage* out,
   // cppcheck-suppress invalidPointerCast
   const float* pixels = reinterpret_cast<const float*>(bytes + sizeof(Header) + padded(g.kernel_len));
   out->pixels = std::shared_ptr<const float>(map, pixels);
+  return true;
+}
+
+// `bytes` bytes at `offset` of `fd` into `to`; false if the file ends first or cannot be read.
+bool read_at(int fd, void* to, size_t bytes, size_t offset) {
+  char* p = static_cast<char*>(to);
+  while (bytes > 0) {
+    const ssize_t got = ::pread(fd, p, bytes, static_cast<off_t>(offset));
+    if (got <= 0) return false;
+    p += got, offset += static_cast<size_t>(got), bytes -= static_cast<size_t>(got);
+  }
   return true;
 }
 
@@ -134,17 +158,18 @@ struct Sums {
   double lane[8];  // plain doubles in memory (a vector type there would need 32-byte alignment)
 };
 
-// The eight lanes of every pair <a, b[k]> over the floats [begin, end) (begin and end multiples of 8), added to
-// s[k]. The lane of float i is i % 8, and each lane's terms are added in the order of i, whatever the blocks.
+// The eight lanes of every pair over `count` floats (a multiple of 8), added to s[k]: x[i] * y[k][offset + i] for i
+// in [0, count), where x is the block of `a` that starts at float `offset` (a multiple of 8). The lane of float i is
+// i % 8, and each lane's terms are added in the order of i, whatever the blocks.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void add_lanes(const float* x, const float* const* y, size_t pairs, size_t begin, size_t end, Sums* s) {
+void add_lanes(const float* x, const float* const* y, size_t offset, size_t pairs, size_t count, Sums* s) {
   for (size_t k = 0; k < pairs; ++k) {
     Lanes4 lo, hi;
     std::memcpy(&lo, s[k].lane, sizeof lo), std::memcpy(&hi, s[k].lane + 4, sizeof hi);
-    const float* yk = y[k];
-    for (size_t i = begin; i < end; i += 8) {
+    const float* yk = y[k] + offset;
+    for (size_t i = 0; i < count; i += 8) {
       Floats4 xa, xb, ya, yb;
       std::memcpy(&xa, x + i, sizeof xa), std::memcpy(&xb, x + i + 4, sizeof xb);
       std::memcpy(&ya, yk + i, sizeof ya), std::memcpy(&yb, yk + i + 4, sizeof yb);
@@ -154,26 +179,73 @@ void add_lanes(const float* x, const float* const* y, size_t pairs, size_t begin
     std::memcpy(s[k].lane, &lo, sizeof lo), std::memcpy(s[k].lane + 4, &hi, sizeof hi);
   }
 }
+
+// Each pair's sum: the tail floats [whole, n) (fewer than 8, the last block's end) added to the lanes, then the
+// lanes added pairwise.
+double finish(Sums s, const float* x_tail, const float* y_tail, size_t tail) {
+  double* l = s.lane;
+  for (size_t i = 0; i < tail; ++i) l[i] += static_cast<double>(x_tail[i]) * y_tail[i];
+  return ((l[0] + l[1]) + (l[2] + l[3])) + ((l[4] + l[5]) + (l[6] + l[7]));
+}
+
+// a block of 2048 floats (8 KiB) of `a` stays in the first-level cache while each partner's block goes by
+constexpr size_t kBlock = 2048;
+// a streamed entry is read 32768 floats (128 KiB) at a time into one buffer: shorter reads cost more in calls
+constexpr size_t kStreamBlock = 32768;
+static_assert(kBlock % 8 == 0 && kStreamBlock % 8 == 0, "blocks keep every float in its lane");
+
+std::vector<const float*> pixels_of(const std::vector<const AnalysisImage*>& b, size_t n) {
+  std::vector<const float*> y(b.size());
+  for (size_t k = 0; k < b.size(); ++k) {
+    if (b[k]->size() != n) throw Error("", "", "inner product of images of different sizes");
+    y[k] = b[k]->pixels.get();
+  }
+  return y;
+}
 }  // namespace
 
 void inner_products(const AnalysisImage& a, const std::vector<const AnalysisImage*>& b, double* out) {
   const size_t n = a.size(), whole = n - n % 8, pairs = b.size();
-  // a block of 2048 floats (8 KiB) of `a` stays in the first-level cache while each partner's block goes by
-  constexpr size_t block = 2048;
   std::vector<Sums> s(pairs, Sums{});
-  std::vector<const float*> y(pairs);
-  for (size_t k = 0; k < pairs; ++k) {
-    if (b[k]->size() != n) throw Error("", "", "inner product of images of different sizes");
-    y[k] = b[k]->pixels.get();
-  }
+  const std::vector<const float*> y = pixels_of(b, n);
   const float* x = a.pixels.get();
-  for (size_t begin = 0; begin < whole; begin += block)
-    add_lanes(x, y.data(), pairs, begin, std::min(whole, begin + block), s.data());
-  for (size_t k = 0; k < pairs; ++k) {
-    double* l = s[k].lane;
-    for (size_t i = whole; i < n; ++i) l[i - whole] += static_cast<double>(x[i]) * y[k][i];
-    out[k] = ((l[0] + l[1]) + (l[2] + l[3])) + ((l[4] + l[5]) + (l[6] + l[7]));
+  for (size_t begin = 0; begin < whole; begin += kBlock)
+    add_lanes(x + begin, y.data(), begin, pairs, std::min(whole - begin, kBlock), s.data());
+  for (size_t k = 0; k < pairs; ++k) out[k] = finish(s[k], x + whole, y[k] + whole, n - whole);
+}
+
+bool stream_inner_products(const std::string& path, const Image* like, const Roi& roi, int box,
+                           const std::string& cache_dir, const std::vector<const AnalysisImage*>& b, double* out,
+                           double* self) {
+  Header want{}, g{};
+  if (cache_dir.empty() || !wanted(path, roi, box, want)) return false;
+  const std::string entry = cache_dir + "/" + base_name(path) + ".f32";
+  const int fd = ::open(entry.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const std::shared_ptr<void> closer(nullptr, [fd](void*) { ::close(fd); });
+  struct stat st;
+  if (::fstat(fd, &st) != 0 || !read_at(fd, &g, sizeof g, 0) || !entry_ok(g, want, static_cast<size_t>(st.st_size)))
+    return false;
+  std::string kernel(static_cast<size_t>(g.kernel_len), '\0');
+  if (!read_at(fd, kernel.data(), kernel.size(), sizeof g) || !like_ok(g, kernel, like)) return false;
+  const size_t n = static_cast<size_t>(g.width) * g.height * 3, whole = n - n % 8, pairs = b.size();
+  const size_t offset = sizeof g + padded(g.kernel_len);
+  const std::vector<const float*> y = pixels_of(b, n);
+  std::vector<Sums> s(pairs, Sums{});
+  Sums own{};
+  std::vector<float> block(std::min(n, kStreamBlock));
+  const float* x = block.data();
+  for (size_t begin = 0; begin < n; begin += kStreamBlock) {
+    const size_t count = std::min(n - begin, kStreamBlock), lanes = begin < whole ? std::min(count, whole - begin) : 0;
+    if (!read_at(fd, block.data(), count * sizeof(float), offset + begin * sizeof(float))) return false;
+    add_lanes(x, y.data(), begin, pairs, lanes, s.data());
+    if (self) add_lanes(x, &x, 0, 1, lanes, &own);
   }
+  // the tail is the last block's end
+  const float* x_tail = x + (whole - (n - 1) / kStreamBlock * kStreamBlock);
+  for (size_t k = 0; k < pairs; ++k) out[k] = finish(s[k], x_tail, y[k] + whole, n - whole);
+  if (self) *self = finish(own, x_tail, x_tail, n - whole);
+  return true;
 }
 
 double inner_product(const AnalysisImage& a, const AnalysisImage& b) {
@@ -193,12 +265,7 @@ AnalysisImage read_analysis_image(const std::string& path, const Image* like, co
   AnalysisImage img;
   Header got{};
   if (map_entry(entry, want, &img, &got)) {
-    if (like) {  // the checks read_field_image makes, on the recorded source size and kernel
-      const auto k = like->attrs.find("kernel");
-      if (got.source_w != like->width || got.source_h != like->height ||
-          (!img.kernel.empty() && k != like->attrs.end() && k->second != img.kernel))
-        return uncached(path, like, roi, box);  // throws the size or kernel message
-    }
+    if (!like_ok(got, img.kernel, like)) return uncached(path, like, roi, box);  // throws the size or kernel message
     if (hit) *hit = true;
     return img;
   }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -183,6 +184,60 @@ TEST(AnalysisCache, InnerProductsAreThePlainLoopsToTheBit) {
       EXPECT_EQ(out[k], inner_product(img[0], *partners[k]));
     }
   }
+}
+
+// A streamed entry gives every inner product, its own included, as the mapped image does, to the bit: one block and
+// a tail (683x3), several blocks of 32768 floats and a tail (1001x13), several and no tail (453x224). And a streamed
+// entry is refused, with nothing computed, where a mapped one is missed: no cache, no entry, a replaced image, an
+// entry cut short, another region, another kernel.
+TEST(AnalysisCache, StreamedIsTheMappedToTheBit) {
+  char t[] = "/tmp/rf-cache-XXXXXX";
+  const std::string dir = mkdtemp(t), cache = dir + "/cache";
+  ::mkdir(cache.c_str(), 0755);
+  uint32_t state = 99;
+  auto next = [&] { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
+  for (const auto& [w, h] : {std::pair{683, 3}, std::pair{1001, 13}, std::pair{453, 224}}) {
+    std::vector<AnalysisImage> img;
+    for (int k = 0; k < 3; ++k) {
+      Image im = ramp(w, h, 1, "narrow");
+      for (float& v : im.rgb) v = static_cast<float>(std::pow(10.0, 8 * next() - 4) * (next() < 0.2 ? -1 : 1));
+      const std::string p = dir + "/" + std::to_string(k) + ".exr";
+      write_exr(p, im, PixelFormat::float32);
+      read_analysis_image(p, nullptr, Roi{}, 1, cache);  // the entry written
+      bool hit = false;
+      img.push_back(read_analysis_image(p, nullptr, Roi{}, 1, cache, &hit));
+      ASSERT_TRUE(hit);
+    }
+    const std::vector<const AnalysisImage*> partners{&img[1], &img[2], &img[1]};
+    std::vector<double> mapped(3), streamed(3, -1);
+    inner_products(img[0], partners, mapped.data());
+    double self = -1;
+    const Image like = ramp(w, h, 1, "narrow");
+    ASSERT_TRUE(stream_inner_products(dir + "/0.exr", &like, Roi{}, 1, cache, partners, streamed.data(), &self));
+    for (size_t k = 0; k < 3; ++k) EXPECT_EQ(streamed[k], mapped[k]) << w << "x" << h << " partner " << k;
+    EXPECT_EQ(self, inner_product(img[0], img[0])) << w << "x" << h;
+    ASSERT_TRUE(stream_inner_products(dir + "/0.exr", nullptr, Roi{}, 1, cache, partners, streamed.data()));
+    EXPECT_EQ(streamed[0], mapped[0]);
+  }
+  std::vector<double> out(1, -1);
+  const std::string p = dir + "/0.exr", entry = cache + "/0.exr.f32";
+  const AnalysisImage other = read_analysis_image(dir + "/1.exr", nullptr, Roi{}, 1, cache);
+  const std::vector<const AnalysisImage*> one{&other};
+  EXPECT_FALSE(stream_inner_products(p, nullptr, Roi{}, 1, "", one, out.data()));                  // no cache
+  EXPECT_FALSE(stream_inner_products(dir + "/9.exr", nullptr, Roi{}, 1, cache, one, out.data()));  // no image
+  EXPECT_FALSE(stream_inner_products(p, nullptr, Roi{0, 0, 10, 10}, 1, cache, one, out.data()));   // no such entry
+  const Image wide = ramp(453, 224, 1, "wide"), bigger = ramp(454, 224, 1, "narrow");
+  EXPECT_FALSE(stream_inner_products(p, &wide, Roi{}, 1, cache, one, out.data()));    // another kernel
+  EXPECT_FALSE(stream_inner_products(p, &bigger, Roi{}, 1, cache, one, out.data()));  // another size
+  ::truncate(entry.c_str(), static_cast<off_t>(bytes(entry).size() - 4));
+  EXPECT_FALSE(stream_inner_products(p, nullptr, Roi{}, 1, cache, one, out.data()));  // cut short
+  read_analysis_image(p, nullptr, Roi{}, 1, cache);                                   // written again
+  ASSERT_TRUE(stream_inner_products(p, nullptr, Roi{}, 1, cache, one, out.data()));
+  EXPECT_EQ(out[0], inner_product(read_analysis_image(p, nullptr, Roi{}, 1, cache), other));
+  write_exr(p, ramp(453, 224, 2, "narrow"), PixelFormat::float32);  // replaced
+  out[0] = -1;
+  EXPECT_FALSE(stream_inner_products(p, nullptr, Roi{}, 1, cache, one, out.data()));
+  EXPECT_EQ(out[0], -1);  // nothing computed
 }
 
 }  // namespace

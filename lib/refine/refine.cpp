@@ -49,6 +49,110 @@ std::string error_measure_name(ErrorMeasure m) {
   return "";
 }
 
+namespace {
+
+// The images each missing pair needs, held whole (mapped) or streamed: every pair between two images needs one of
+// them held, and the other is streamed a block at a time (stream_inner_products: on this project's virtual machines
+// about a fifth of the cost of mapping it). The held images are a vertex cover of the pairs, taken greedily by the
+// most pairs still uncovered (the lower id on a tie): at an adaptive iteration the new images and a few others.
+std::set<int> held_images(const std::vector<std::pair<int, int>>& missing) {
+  std::map<int, std::set<int>> partners;
+  for (const auto& [a, b] : missing)
+    if (a != b) partners[a].insert(b), partners[b].insert(a);
+  std::set<int> held;
+  for (;;) {
+    int best = -1;
+    size_t most = 0;
+    for (const auto& [id, p] : partners)
+      if (p.size() > most) best = id, most = p.size();
+    if (best < 0) return held;
+    held.insert(best);
+    for (int other : partners[best]) partners[other].erase(best);
+    partners[best].clear();
+  }
+}
+
+// inner[p] for every missing pair p, each the same number whichever image was held or streamed.
+void compute_pairs(const std::vector<std::pair<int, int>>& missing, const RefineOptions& opt, InnerProducts& inner,
+                   RefineResult& r) {
+  std::set<int> ids;
+  for (const auto& [a, b] : missing) ids.insert(a), ids.insert(b);
+  const std::set<int> held = held_images(missing);
+  // each pair is computed by its streamed image if it has one, else by its first image's group (missing is sorted)
+  std::vector<size_t> held_pairs;
+  std::map<int, std::vector<size_t>> by_streamed;
+  for (size_t k = 0; k < missing.size(); ++k) {
+    const auto [a, b] = missing[k];
+    if (!held.count(a))
+      by_streamed[a].push_back(k);
+    else if (!held.count(b))
+      by_streamed[b].push_back(k);
+    else
+      held_pairs.push_back(k);
+  }
+  const Image like = read_exr_header(image_path(opt.images, *ids.begin()));  // the size and kernel checked against
+  const std::vector<int> list(held.begin(), held.end());
+  std::vector<AnalysisImage> read(list.size());
+  std::vector<char> hits(list.size(), 0);
+  const int threads = thread_count();
+  in_batches(list.size(), threads, [&](size_t j) {
+    bool hit = false;
+    read[j] = read_analysis_image(image_path(opt.images, list[j]), &like, opt.roi, opt.box, opt.analysis_cache, &hit);
+    hits[j] = hit;
+  });
+  std::map<int, const AnalysisImage*> imgs;
+  for (size_t j = 0; j < list.size(); ++j) imgs[list[j]] = &read[j], r.images_from_cache += hits[j];
+  r.images_read = static_cast<int>(ids.size());
+  std::vector<size_t> group{0};  // held_pairs by their first image: each group one pass over that image
+  for (size_t k = 1; k < held_pairs.size(); ++k)
+    if (missing[held_pairs[k]].first != missing[held_pairs[k - 1]].first) group.push_back(k);
+  group.push_back(held_pairs.size());
+  if (held_pairs.empty()) group.clear();
+  const std::vector<std::pair<int, std::vector<size_t>>> streamed(by_streamed.begin(), by_streamed.end());
+  std::vector<double> values(missing.size());
+  std::vector<char> streamed_hits(streamed.size(), 0);
+  const size_t stripes = static_cast<size_t>(threads);
+  in_batches(stripes, threads, [&](size_t t) {  // one stripe of the groups and of the streamed images per thread
+    for (size_t g = t; g + 1 < group.size(); g += stripes) {
+      std::vector<const AnalysisImage*> partners;
+      std::vector<double> out(group[g + 1] - group[g]);
+      for (size_t k = group[g]; k < group[g + 1]; ++k) partners.push_back(imgs.at(missing[held_pairs[k]].second));
+      inner_products(*imgs.at(missing[held_pairs[group[g]]].first), partners, out.data());
+      for (size_t k = group[g]; k < group[g + 1]; ++k) values[held_pairs[k]] = out[k - group[g]];
+    }
+    for (size_t j = t; j < streamed.size(); j += stripes) {
+      const auto& [id, pairs] = streamed[j];
+      std::vector<const AnalysisImage*> partners;
+      std::vector<size_t> to;
+      size_t self = missing.size();
+      for (size_t k : pairs) {
+        const int other = missing[k].first == id ? missing[k].second : missing[k].first;
+        if (other == id)
+          self = k;
+        else
+          partners.push_back(imgs.at(other)), to.push_back(k);
+      }
+      std::vector<double> out(partners.size());
+      double own = 0;
+      const std::string path = image_path(opt.images, id);
+      const bool hit = stream_inner_products(path, &like, opt.roi, opt.box, opt.analysis_cache, partners, out.data(),
+                                             self < missing.size() ? &own : nullptr);
+      if (!hit) {  // no entry (or a stale one): the image decoded (and its entry written), or what is wrong named
+        const AnalysisImage img = read_analysis_image(path, &like, opt.roi, opt.box, opt.analysis_cache);
+        inner_products(img, partners, out.data());
+        if (self < missing.size()) own = inner_product(img, img);
+      }
+      streamed_hits[j] = hit;
+      for (size_t k = 0; k < to.size(); ++k) values[to[k]] = out[k];
+      if (self < missing.size()) values[self] = own;
+    }
+  });
+  for (const char h : streamed_hits) r.images_from_cache += h;
+  for (size_t k = 0; k < missing.size(); ++k) inner[missing[k]] = values[k];
+}
+
+}  // namespace
+
 RefineResult refine(const DirectionSet& set, const Triangulation& tri, const RefineOptions& opt,
                     const InnerProducts& cache, InnerProducts& inner, double previous_estimate, int previous_plateau) {
   const int n = static_cast<int>(tri.ids.size());
@@ -104,38 +208,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     std::filesystem::create_directories(opt.analysis_cache, ec);
     if (ec) throw Error(opt.analysis_cache, "", "cannot create the analysis cache folder: " + ec.message());
   }
-  if (!missing.empty()) {
-    std::set<int> ids;
-    for (const auto& [a, b] : missing) ids.insert(a), ids.insert(b);
-    std::vector<int> list(ids.begin(), ids.end());
-    std::map<int, AnalysisImage> imgs;
-    const std::string first = image_path(opt.images, list[0]);
-    const Image like = read_exr_header(first);  // the size and kernel every image is checked against
-    std::vector<AnalysisImage> read(list.size());
-    std::vector<char> hits(list.size(), 0);
-    in_batches(list.size(), thread_count(), [&](size_t j) {
-      bool hit = false;
-      read[j] = read_analysis_image(image_path(opt.images, list[j]), &like, opt.roi, opt.box, opt.analysis_cache, &hit);
-      hits[j] = hit;
-    });
-    for (size_t j = 0; j < list.size(); ++j) imgs[list[j]] = read[j], r.images_from_cache += hits[j];
-    r.images_read = static_cast<int>(list.size());
-    // the missing pairs by their first image (missing is sorted): each group one pass over that image
-    std::vector<size_t> group{0};
-    for (size_t k = 1; k < missing.size(); ++k)
-      if (missing[k].first != missing[k - 1].first) group.push_back(k);
-    group.push_back(missing.size());
-    std::vector<double> values(missing.size());
-    const size_t threads = static_cast<size_t>(thread_count());
-    in_batches(threads, static_cast<int>(threads), [&](size_t t) {  // one stripe of the groups per thread
-      for (size_t g = t; g + 1 < group.size(); g += threads) {
-        std::vector<const AnalysisImage*> partners;
-        for (size_t k = group[g]; k < group[g + 1]; ++k) partners.push_back(&imgs.at(missing[k].second));
-        inner_products(imgs.at(missing[group[g]].first), partners, values.data() + group[g]);
-      }
-    });
-    for (size_t k = 0; k < missing.size(); ++k) inner[missing[k]] = values[k];
-  }
+  if (!missing.empty()) compute_pairs(missing, opt, inner, r);
   auto ip = [&](int a, int b) {
     return inner.at({std::min(tri.ids[a], tri.ids[b]), std::max(tri.ids[a], tri.ids[b])});
   };

@@ -223,7 +223,8 @@ for round in 1 2; do
     first=$(jq --argjson j "$j" '[.directions[] | select(.iteration == $j) | .id] | min' "$A/iter/$jj/set.json")
     /usr/bin/time -f '%e %U %S' -o "$T/x.time" "$ROOT/build/bench-exr-read" "$A/images" "$first" "$m" 1 >/dev/null
     "$ROOT/build/bench-analysis-store" "$A/images" "$first" "$m" "$box" "$T/store" > "$T/c.time"
-    # and the floor of the pixels: as many entries as the iteration read, mapped and passed over once, then again
+    # and the floor of the pixels: as many entries as the iteration read, mapped and passed over once, then again, and
+    # then streamed
     "$ROOT/build/bench-analysis-touch" "$A/images" 0 "$(jq .images_read "$T/r.st.json")" "$A/cache/analysis" > "$T/p.time"
     echo "$j $(cat "$T/r.time") $(cat "$T/t.time") $(jq -r '"\(.pairs_computed) \(.pairs_reused) \(.images_read) \(.directions) \(.images_from_cache)"' "$T/r.st.json") $(cat "$T/x.time") $(cat "$T/f.time") $(cat "$T/u.time") $(jq -r '"\(.images_read) \(.images_from_cache)"' "$T/u.st.json") $(cat "$T/c.time") $(cat "$T/p.time")" >> "$W/speed.txt.$round"
     rm -rf "$T"
@@ -231,13 +232,13 @@ for round in 1 2; do
 done
 pages=$(( ($(stat -c %s "$A/cache/analysis/0.exr.f32") + 4095) / 4096 ))  # of an entry
 for j in 1 $((iters - 1)); do
-  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; f += $17 + $18; u += $20 + $21 + $6 + $7; sc += $25; pm += $26; p1 += $27; p2 += $28; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12; uir = $22; uic = $23 }
+  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; f += $17 + $18; u += $20 + $21 + $6 + $7; sc += $25; pm += $26; p1 += $27; p2 += $28; ps += $29; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12; uir = $22; uic = $23 }
     END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall)\n",
           j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m)
           printf "    without the entries the capture step stores: %.1f ms CPU per new image (%d images read, %d from the cache); the capture paid %.2f ms CPU per image to store them; anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image (ratio to it: %.2f with the entries, %.2f without); floor, every pair cached: %.1f ms CPU per new image\n",
           1000 * u / k / m, uir, uic, 1000 * sc / k / m, m, 1000 * x / k / m, c / x, u / x, 1000 * f / k / m
-          printf "    the pixels alone: %d analysis entries (as many as it read) mapped and passed over once, %.1f ms CPU (%.1f ms per new image); the same pass again %.1f ms: a 4 KiB page first touched costs %.2f us here\n",
-          ir, 1000 * (pm + p1) / k, 1000 * (pm + p1) / k / m, 1000 * p2 / k, 1e6 * (p1 - p2) / k / (ir * pages) }' pages="$pages" "$W/speed.txt.1" "$W/speed.txt.2"
+          printf "    the pixels alone: %d analysis entries (as many as it read) mapped and passed over once, %.1f ms CPU (%.1f ms per new image); the same pass again %.1f ms: a 4 KiB page first touched costs %.2f us here; read into one buffer instead (as refine-next reads all but the few images it holds), %.1f ms (%.1f ms per new image)\n",
+          ir, 1000 * (pm + p1) / k, 1000 * (pm + p1) / k / m, 1000 * p2 / k, 1e6 * (p1 - p2) / k / (ir * pages), 1000 * ps / k, 1000 * ps / k / m }' pages="$pages" "$W/speed.txt.1" "$W/speed.txt.2"
 done
 rm -f "$W/speed.txt.1" "$W/speed.txt.2"
 echo "CSV: $CSV"
