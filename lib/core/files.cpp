@@ -51,10 +51,26 @@ std::string read_text(const std::string& path) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) throw Error(path, "", "cannot read: " + errno_text());
   if (S_ISDIR(st.st_mode)) throw Error(path, "", "is a folder, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "", "cannot read: " + errno_text());
-  ss << in.rdbuf();
-  return ss.str();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(path, "", "cannot read: " + errno_text());
+  // read into a string of the file's size (and on, if it grew meanwhile), not through a stream that grows by copies
+  std::string text(static_cast<size_t>(st.st_size) + 1, '\0');
+  size_t got = 0;
+  for (;;) {
+    if (got == text.size()) text.resize(2 * text.size());
+    const ssize_t n = ::read(fd, &text[got], text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string why = errno_text();
+      ::close(fd);
+      throw Error(path, "", "cannot read: " + why);
+    }
+    if (n == 0) break;
+    got += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  text.resize(got);
+  return text;
 }
 
 namespace {

@@ -26,22 +26,22 @@ json tri_to_json(const Triangulation& t, const std::string& set_path) {
   for (size_t i = 0; i < t.one_rings.size(); ++i) {
     json nb = json::array();
     for (int k : t.one_rings[i]) nb.push_back(t.ids[k]);
-    rings.push_back({{"id", t.ids[i]}, {"neighbours", nb}});
+    rings.push_back({{"id", t.ids[i]}, {"neighbours", std::move(nb)}});
   }
   for (int b : t.boundary) boundary.push_back(t.ids[b]);
-  return json{{"schema", schema_id("tri")},
-              {"set", set_path},
-              {"vertices", verts},
-              {"triangles", tris},
-              {"boundary", boundary},
-              {"one_rings", rings},
-              {"stats",
-               {{"directions", t.dirs.size()},
-                {"triangles", t.tris.size()},
-                {"boundary", t.boundary.size()},
-                {"covered_sr", covered_solid_angle(t)},
-                {"min_edge_rad", min_edge},
-                {"max_circumradius_rad", max_cr}}}};
+  // the arrays moved in, not copied (an initializer list copies every value)
+  json doc{{"schema", schema_id("tri")},
+           {"set", set_path},
+           {"stats",
+            {{"directions", t.dirs.size()},
+             {"triangles", t.tris.size()},
+             {"boundary", t.boundary.size()},
+             {"covered_sr", covered_solid_angle(t)},
+             {"min_edge_rad", min_edge},
+             {"max_circumradius_rad", max_cr}}}};
+  doc["vertices"] = std::move(verts), doc["triangles"] = std::move(tris), doc["boundary"] = std::move(boundary);
+  doc["one_rings"] = std::move(rings);
+  return doc;
 }
 
 Triangulation read_tri(const std::string& path) {
@@ -60,28 +60,29 @@ Triangulation read_tri(const std::string& path) {
         throw Error("", "vertices[" + std::to_string(i) + "].dir", "is not a finite unit vector");
       t.dirs.push_back(d);
     }
-    auto lookup = [&](const json& id, const std::string& field) {
+    // the field's name (array, index, member) is built only for the error
+    auto lookup = [&](const json& id, const char* array, size_t i, const char* member) {
       auto it = index.find(id.get<int>());
-      if (it == index.end()) throw Error("", field, "refers to id " + std::to_string(id.get<int>()) + ", not a vertex");
+      if (it == index.end())
+        throw Error("", std::string(array) + "[" + std::to_string(i) + "]" + member,
+                    "refers to id " + std::to_string(id.get<int>()) + ", not a vertex");
       return it->second;
     };
     const json& ts = doc["triangles"];
     for (size_t i = 0; i < ts.size(); ++i) {
-      const std::string f = "triangles[" + std::to_string(i) + "]";
       std::array<int, 3> v;
-      for (int k = 0; k < 3; ++k) v[k] = lookup(ts[i]["ids"][k], f + ".ids");
+      for (int k = 0; k < 3; ++k) v[k] = lookup(ts[i]["ids"][k], "triangles", i, ".ids");
       t.tris.push_back(v);
       t.circumcentre.push_back(to_vec(ts[i]["circumcentre"]));
       t.circumradius_rad.push_back(ts[i]["circumradius_rad"].get<double>());
     }
     for (size_t i = 0; i < doc["boundary"].size(); ++i)
-      t.boundary.push_back(lookup(doc["boundary"][i], "boundary[" + std::to_string(i) + "]"));
+      t.boundary.push_back(lookup(doc["boundary"][i], "boundary", i, ""));
     t.one_rings.assign(t.ids.size(), {});
     const json& rs = doc["one_rings"];
     for (size_t i = 0; i < rs.size(); ++i) {
-      const std::string f = "one_rings[" + std::to_string(i) + "]";
-      const int v = lookup(rs[i]["id"], f + ".id");
-      for (const json& nb : rs[i]["neighbours"]) t.one_rings[v].push_back(lookup(nb, f + ".neighbours"));
+      const int v = lookup(rs[i]["id"], "one_rings", i, ".id");
+      for (const json& nb : rs[i]["neighbours"]) t.one_rings[v].push_back(lookup(nb, "one_rings", i, ".neighbours"));
     }
     if (t.boundary.empty()) throw Error("", "boundary", "is empty: a triangulation of the hemisphere has a boundary");
     if (const std::string p = triangulation_problem(t); !p.empty())

@@ -19,7 +19,9 @@ namespace rf {
 json inner_to_json(const InnerProducts& p, const json& config) {
   json pairs = json::array();
   for (const auto& [k, v] : p) pairs.push_back(json::array({k.first, k.second, v}));
-  return json{{"schema", schema_id("inner")}, {"images", config}, {"pairs", pairs}};
+  json doc{{"schema", schema_id("inner")}, {"images", config}};
+  doc["pairs"] = std::move(pairs);  // moved in: an initializer list copies every value
+  return doc;
 }
 
 InnerProducts inner_from_json(const json& doc, const json& config) {
@@ -503,9 +505,9 @@ json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasur
       for (int c = 0; c < 3; ++c)
         if (r.predicted_by[i].v[c] >= 0)
           from.push_back(tri.ids[r.predicted_by[i].v[c]]), lambda.push_back(r.predicted_by[i].w[c]);
-      d["predicted_from"] = from, d["lambda"] = lambda;
+      d["predicted_from"] = std::move(from), d["lambda"] = std::move(lambda);
     }
-    dirs.push_back(d);
+    dirs.push_back(std::move(d));
   }
   for (size_t t = 0; t < tri.tris.size(); ++t)
     tris.push_back({{"ids", {tri.ids[tri.tris[t][0]], tri.ids[tri.tris[t][1]], tri.ids[tri.tris[t][2]]}},
@@ -525,20 +527,19 @@ json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasur
       e["source_id"] = x.source_id, e["circumcentre_angle_rad"] = angle_between(x.requested, x.dir);
     if (measure == ErrorMeasure::loo_fit) e["features"] = x.features;
     if (x.explored) e["explored"] = true;
-    ins.push_back(e);
+    ins.push_back(std::move(e));
   }
   for (const auto& [t, why] : r.skipped) skip.push_back({{"triangle", t}, {"reason", why}});
   json out{{"schema", schema_id("errors")},
            {"error", error_measure_name(measure)},
-           {"directions", dirs},
-           {"triangles", tris},
-           {"inserted", ins},
-           {"skipped", skip},
            {"total_error", r.total_error},
            {"total_norm2", r.total_norm2},
            {"estimated_relative_error", r.estimate},
            {"plateau_count", r.plateau_count},
            {"stop", r.stop.empty() ? json(nullptr) : json(r.stop)}};
+  // the arrays moved in, not copied (an initializer list copies every value)
+  out["directions"] = std::move(dirs), out["triangles"] = std::move(tris);
+  out["inserted"] = std::move(ins), out["skipped"] = std::move(skip);
   if (explore_auto) {
     const auto& x = r.exploration;
     auto mean = [](double v) { return std::isnan(v) ? json(nullptr) : json(v); };

@@ -90,10 +90,11 @@ json set_to_json(const DirectionSet& s) {
       d["requested_phi_rad"] = phi_of(s.requested[i]);
       d["requested_angle_rad"] = angle_between(s.requested[i], s.dirs[i]);
     }
-    dirs.push_back(d);
+    dirs.push_back(std::move(d));
   }
-  return json{
-      {"schema", schema_id("set")}, {"convention", s.convention}, {"iteration", s.iteration}, {"directions", dirs}};
+  json doc{{"schema", schema_id("set")}, {"convention", s.convention}, {"iteration", s.iteration}};
+  doc["directions"] = std::move(dirs);  // moved in: an initializer list copies every value
+  return doc;
 }
 
 }  // namespace rf
