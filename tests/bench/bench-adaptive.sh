@@ -182,8 +182,9 @@ done
 # SPEED=0: the tables only
 [ "${SPEED:-1}" = 0 ] && { echo "CSV: $CSV"; exit 0; }
 # Speed at the paper's resolution: one adaptive bottle session at 453x224, refine-next + triangulate timed at its first
-# and last iterations (wall and CPU), each run twice (A B A B) and the median of the two quoted: as the session runs
-# them (the capture step stored each new image for the analysis), and without those entries (each new EXR decoded).
+# and last iterations (wall and CPU), each run three times (A B A B A B) and the median of the three quoted: as the
+# session runs them (the capture step stored each new image for the analysis), and without those entries (each new
+# EXR decoded). Times are bash's `time` to the millisecond (GNU time's %U rounds to 10 ms, a quarter of iteration 1).
 echo "# refine-next + triangulate at 453x224 (bottle), per new image; paper: 1.9 s per image for the analysis; anchor: bare OpenEXR reads"
 A=$W/speed-453x224
 # a session made by another build is made again: its caches (inner products, analysis) may be of another format, and
@@ -200,17 +201,22 @@ make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE
 "$B/refine-next" --version > "$A/built-by"
 ex=$(jq -r '.parameters.EXPLORE // "0"' "$A/session.json")  # as the session ran
 box=$(jq -r '.parameters.BOX // "1"' "$A/session.json")
-for round in 1 2; do
+timed() {  # FILE CMD...: CMD run, its "wall user sys" seconds into FILE (its own stderr passes through)
+  local out=$1 TIMEFORMAT='%3R %3U %3S'
+  shift
+  { time "$@" 2>&3; } 3>&2 2>"$out"
+}
+for round in 1 2 3; do
   for j in 1 $((iters - 1)); do
     jj=$(printf %03d $j); pj=$(printf %03d $((j - 1))); nx=$(printf %03d $((j + 1)))
     T=$(mktemp -d "$W/speed.XXXXXX")
     refine() {  # refine-next as the session runs iteration j, timed into $T/$1.time, outputs in $T/$1.*
-      ( cd "$A" && /usr/bin/time -f '%e %U %S' -o "$T/$1.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
+      ( cd "$A" && timed "$T/$1.time" "$B/refine-next" iter/$jj/set.json --tri iter/$jj/tri.json --images images \
           -m "$m" --explore "$ex" --box "$box" --cache "$2" --analysis-cache cache/analysis --errors "$T/$1.e.json" --inner "$T/$1.i.json" -o "$T/$1.s.json" --stats "$T/$1.st.json" )
     }
     # as in the session: the capture step stored the new images (a run below without them has stored them again)
     refine r iter/$pj/inner.json
-    /usr/bin/time -f '%e %U %S' -o "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
+    timed "$T/t.time" "$B/triangulate" "$A/iter/$nx/set.json" -o "$T/t.json"
     # without the capture's entries: refine-next decodes each new EXR (and stores its entry, as before)
     ids=$(jq -r --argjson j "$j" '.directions[] | select(.iteration == $j) | .id' "$A/iter/$jj/set.json")
     for id in $ids; do rm -f "$A/cache/analysis/$id.exr.f32"; done
@@ -221,7 +227,7 @@ for round in 1 2; do
     # the anchor, in the same round: OpenEXR alone decoding the iteration's new images (their ids are consecutive);
     # and what the capture step paid to store them (each image in memory, stored into a folder of its own)
     first=$(jq --argjson j "$j" '[.directions[] | select(.iteration == $j) | .id] | min' "$A/iter/$jj/set.json")
-    /usr/bin/time -f '%e %U %S' -o "$T/x.time" "$ROOT/build/bench-exr-read" "$A/images" "$first" "$m" 1 >/dev/null
+    timed "$T/x.time" "$ROOT/build/bench-exr-read" "$A/images" "$first" "$m" 1 >/dev/null
     "$ROOT/build/bench-analysis-store" "$A/images" "$first" "$m" "$box" "$T/store" > "$T/c.time"
     # and the floor of the pixels: as many entries as the iteration read, mapped and passed over once, then again, and
     # then streamed
@@ -232,13 +238,23 @@ for round in 1 2; do
 done
 pages=$(( ($(stat -c %s "$A/cache/analysis/0.exr.f32") + 4095) / 4096 ))  # of an entry
 for j in 1 $((iters - 1)); do
-  awk -v j=$j -v m="$m" '$1 == j { w += $2 + $5; c += $3 + $4 + $6 + $7; x += $14 + $15; f += $17 + $18; u += $20 + $21 + $6 + $7; sc += $25; pm += $26; p1 += $27; p2 += $28; ps += $29; k++; pc = $8; pr = $9; ir = $10; n = $11; ic = $12; uir = $22; uic = $23 }
-    END { printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall)\n",
-          j, n, w / k, c / k, k, 1000 * w / k / m, 1000 * c / k / m, pc, pr, ir, ic, 1.9 / (w / k / m)
+  # each figure the median of its three rounds
+  awk -v j=$j -v m="$m" -v pages="$pages" '
+    function med(name,   i, k, t, v) {  # the median of the rounds values v[name, 1..k]
+      for (i = 1; i <= k_; i++) v[i] = val[name, i]
+      for (i = 2; i <= k_; i++) for (k = i; k > 1 && v[k - 1] > v[k]; k--) { t = v[k]; v[k] = v[k - 1]; v[k - 1] = t }
+      return k_ % 2 ? v[(k_ + 1) / 2] : (v[k_ / 2] + v[k_ / 2 + 1]) / 2
+    }
+    $1 == j { k_++; val["w", k_] = $2 + $5; val["c", k_] = $3 + $4 + $6 + $7; val["x", k_] = $14 + $15; val["f", k_] = $17 + $18
+      val["u", k_] = $20 + $21 + $6 + $7; val["sc", k_] = $25; val["p", k_] = $26 + $27; val["p2", k_] = $28; val["ps", k_] = $29
+      val["touch", k_] = ($27 - $28) / ($10 * pages); pc = $8; pr = $9; ir = $10; n = $11; ic = $12; uir = $22; uic = $23 }
+    END { w = med("w"); c = med("c"); x = med("x"); f = med("f"); u = med("u")
+          printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall)\n",
+          j, n, w, c, k_, 1000 * w / m, 1000 * c / m, pc, pr, ir, ic, 1.9 / (w / m)
           printf "    without the entries the capture step stores: %.1f ms CPU per new image (%d images read, %d from the cache); the capture paid %.2f ms CPU per image to store them; anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image (ratio to it: %.2f with the entries, %.2f without); floor, every pair cached: %.1f ms CPU per new image\n",
-          1000 * u / k / m, uir, uic, 1000 * sc / k / m, m, 1000 * x / k / m, c / x, u / x, 1000 * f / k / m
+          1000 * u / m, uir, uic, 1000 * med("sc") / m, m, 1000 * x / m, c / x, u / x, 1000 * f / m
           printf "    the pixels alone: %d analysis entries (as many as it read) mapped and passed over once, %.1f ms CPU (%.1f ms per new image); the same pass again %.1f ms: a 4 KiB page first touched costs %.2f us here; read into one buffer instead (as refine-next reads all but the few images it holds), %.1f ms (%.1f ms per new image)\n",
-          ir, 1000 * (pm + p1) / k, 1000 * (pm + p1) / k / m, 1000 * p2 / k, 1e6 * (p1 - p2) / k / (ir * pages), 1000 * ps / k, 1000 * ps / k / m }' pages="$pages" "$W/speed.txt.1" "$W/speed.txt.2"
+          ir, 1000 * med("p"), 1000 * med("p") / m, 1000 * med("p2"), 1e6 * med("touch"), 1000 * med("ps"), 1000 * med("ps") / m }' "$W/speed.txt.1" "$W/speed.txt.2" "$W/speed.txt.3"
 done
-rm -f "$W/speed.txt.1" "$W/speed.txt.2"
+rm -f "$W/speed.txt.1" "$W/speed.txt.2" "$W/speed.txt.3"
 echo "CSV: $CSV"
