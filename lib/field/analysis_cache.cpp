@@ -129,6 +129,11 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// The cache entry of the image at `path`: <cache_dir>/<its file name>.f32
+std::string entry_path(const std::string& cache_dir, const std::string& path) {
+  return cache_dir + "/" + base_name(path) + ".f32";
+}
+
 // The entry for `want` written (atomically) from the image as read from its file; the image as the analysis sees it.
 // Only the attribute the checks need is kept.
 AnalysisImage store(const std::string& path, const std::string& entry, const Header& want, Image source, const Roi& roi,
@@ -219,7 +224,7 @@ bool stream_inner_products(const std::string& path, const Image* like, const Roi
                            double* self) {
   Header want{}, g{};
   if (cache_dir.empty() || !wanted(path, roi, box, want)) return false;
-  const std::string entry = cache_dir + "/" + base_name(path) + ".f32";
+  const std::string entry = entry_path(cache_dir, path);
   const int fd = ::open(entry.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
   const std::shared_ptr<void> closer(nullptr, [fd](void*) { ::close(fd); });
@@ -260,7 +265,7 @@ AnalysisImage read_analysis_image(const std::string& path, const Image* like, co
   if (cache_dir.empty()) return uncached(path, like, roi, box);
   Header want{};
   if (!wanted(path, roi, box, want)) return uncached(path, like, roi, box);  // names the error
-  const std::string entry = cache_dir + "/" + base_name(path) + ".f32";
+  const std::string entry = entry_path(cache_dir, path);
 
   AnalysisImage img;
   Header got{};
@@ -287,7 +292,7 @@ void store_analysis_image(const std::string& path, const Image& written, PixelFo
   std::error_code ec;
   std::filesystem::create_directories(cache_dir, ec);
   if (ec) throw Error(cache_dir, "", "cannot create the analysis cache folder: " + ec.message());
-  store(path, cache_dir + "/" + base_name(path) + ".f32", want, std::move(as_read), roi, box);
+  store(path, entry_path(cache_dir, path), want, std::move(as_read), roi, box);
 }
 
 }  // namespace rf
