@@ -201,13 +201,17 @@ make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE
 "$B/refine-next" --version > "$A/built-by"
 ex=$(jq -r '.parameters.EXPLORE // "0"' "$A/session.json")  # as the session ran
 box=$(jq -r '.parameters.BOX // "1"' "$A/session.json")
+# the iterations timed: the first, the issue's 48 (its goal: at most 2x the first) and the last
+timed_its="1 48 $((iters - 1))"
+[ "$iters" -gt 49 ] || timed_its="1 $((iters - 1))"
 timed() {  # FILE CMD...: CMD run, its "wall user sys" seconds into FILE (its own stderr passes through)
   local out=$1 TIMEFORMAT='%3R %3U %3S'
   shift
   { time "$@" 2>&3; } 3>&2 2>"$out"
 }
+rm -f "$W"/speed.txt.*  # a run killed before its end leaves its rounds
 for round in 1 2 3; do
-  for j in 1 $((iters - 1)); do
+  for j in $timed_its; do
     jj=$(printf %03d $j); pj=$(printf %03d $((j - 1))); nx=$(printf %03d $((j + 1)))
     T=$(mktemp -d "$W/speed.XXXXXX")
     refine() {  # refine-next as the session runs iteration j, timed into $T/$1.time, outputs in $T/$1.*
@@ -237,7 +241,8 @@ for round in 1 2 3; do
   done
 done
 pages=$(( ($(stat -c %s "$A/cache/analysis/0.exr.f32") + 4095) / 4096 ))  # of an entry
-for j in 1 $((iters - 1)); do
+: > "$W/speed.cpu"
+for j in $timed_its; do
   # each figure the median of its three rounds
   awk -v j=$j -v m="$m" -v pages="$pages" '
     function med(name,   i, k, t, v) {  # the median of the rounds values v[name, 1..k]
@@ -248,13 +253,15 @@ for j in 1 $((iters - 1)); do
     $1 == j { k_++; val["w", k_] = $2 + $5; val["c", k_] = $3 + $4 + $6 + $7; val["x", k_] = $14 + $15; val["f", k_] = $17 + $18
       val["u", k_] = $20 + $21 + $6 + $7; val["sc", k_] = $25; val["p", k_] = $26 + $27; val["p2", k_] = $28; val["ps", k_] = $29
       val["touch", k_] = ($27 - $28) / ($10 * pages); pc = $8; pr = $9; ir = $10; n = $11; ic = $12; uir = $22; uic = $23 }
-    END { w = med("w"); c = med("c"); x = med("x"); f = med("f"); u = med("u")
+    END { w = med("w"); c = med("c"); x = med("x"); f = med("f"); u = med("u"); print j, c >> cpu
           printf "  iteration %2d (%4d directions): %.3f s wall, %.3f s CPU (median of %d) = %.1f ms wall, %.1f ms CPU per new image; %d pairs computed, %d reused, %d images read (%d from the analysis cache); paper ratio %.0fx (wall)\n",
           j, n, w, c, k_, 1000 * w / m, 1000 * c / m, pc, pr, ir, ic, 1.9 / (w / m)
           printf "    without the entries the capture step stores: %.1f ms CPU per new image (%d images read, %d from the cache); the capture paid %.2f ms CPU per image to store them; anchor, OpenEXR alone decoding the %d new images: %.1f ms CPU per image (ratio to it: %.2f with the entries, %.2f without); floor, every pair cached: %.1f ms CPU per new image\n",
           1000 * u / m, uir, uic, 1000 * med("sc") / m, m, 1000 * x / m, c / x, u / x, 1000 * f / m
           printf "    the pixels alone: %d analysis entries (as many as it read) mapped and passed over once, %.1f ms CPU (%.1f ms per new image); the same pass again %.1f ms: a 4 KiB page first touched costs %.2f us here; read into one buffer instead (as refine-next reads all but the few images it holds), %.1f ms (%.1f ms per new image)\n",
-          ir, 1000 * med("p"), 1000 * med("p") / m, 1000 * med("p2"), 1e6 * med("touch"), 1000 * med("ps"), 1000 * med("ps") / m }' "$W/speed.txt.1" "$W/speed.txt.2" "$W/speed.txt.3"
+          ir, 1000 * med("p"), 1000 * med("p") / m, 1000 * med("p2"), 1e6 * med("touch"), 1000 * med("ps"), 1000 * med("ps") / m }' cpu="$W/speed.cpu" "$W/speed.txt.1" "$W/speed.txt.2" "$W/speed.txt.3"
 done
-rm -f "$W/speed.txt.1" "$W/speed.txt.2" "$W/speed.txt.3"
+awk 'NR == 1 { first = $2; printf "  CPU against iteration 1:"; next } { printf " iteration %d %.2fx", $1, $2 / first }
+  END { print " (the issue'"'"'s goal: iteration 48 at most 2x)" }' "$W/speed.cpu"
+rm -f "$W/speed.txt.1" "$W/speed.txt.2" "$W/speed.txt.3" "$W/speed.cpu"
 echo "CSV: $CSV"
