@@ -34,7 +34,7 @@ void inner_products(const AnalysisImage& a, const std::vector<const AnalysisImag
 
 // inner_products(a, b, out) (and *self = inner_product(a, a), if self is given) where `a` is the image of `path`, read
 // from its cache entry a block at a time into one small buffer instead of mapped: on this project's virtual machines
-// a page first touched costs about 1.4 us, and reading it into a buffer already touched about a fifth of that. Each
+// a page first touched costs about 1.4 us, and reading it into a buffer already touched about a third of that. Each
 // number is the same to the bit. False, with nothing computed, when there is no cache or the entry is missing, stale,
 // cut short or not one for `like`: then read_analysis_image (which decodes the EXR, or names what is wrong).
 bool stream_inner_products(const std::string& path, const Image* like, const Roi& roi, int box,

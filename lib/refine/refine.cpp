@@ -55,7 +55,7 @@ namespace {
 
 // The images each missing pair needs, held whole (mapped) or streamed: every pair between two images needs one of
 // them held, and the other is streamed a block at a time (stream_inner_products: on this project's virtual machines
-// about a fifth of the cost of mapping it). The held images are a vertex cover of the pairs, taken greedily by the
+// about a third of the cost of mapping it). The held images are a vertex cover of the pairs, taken greedily by the
 // most pairs still uncovered (the lower id on a tie): at an adaptive iteration the new images and a few others.
 std::set<int> held_images(const std::vector<std::pair<int, int>>& missing) {
   std::map<int, std::set<int>> partners;
