@@ -181,10 +181,11 @@ done
 
 # SPEED=0: the tables only
 [ "${SPEED:-1}" = 0 ] && { echo "CSV: $CSV"; exit 0; }
-# Speed at the paper's resolution: one adaptive bottle session at 453x224, refine-next + triangulate timed at its first
-# and last iterations (wall and CPU), each run three times (A B A B A B) and the median of the three quoted: as the
-# session runs them (the capture step stored each new image for the analysis), and without those entries (each new
-# EXR decoded). Times are bash's `time` to the millisecond (GNU time's %U rounds to 10 ms, a quarter of iteration 1).
+# Speed at the paper's resolution: one adaptive bottle session at 453x224, refine-next + triangulate timed at its first,
+# 48th (the issue's) and last iterations (wall and CPU), each run three times (A B A B A B) and the median of the three
+# quoted: as the session runs them (the capture step stored each new image for the analysis), and without those
+# entries (each new EXR decoded). Times are bash's `time` to the millisecond (GNU time's %U truncates to 10 ms, a
+# quarter of iteration 1).
 echo "# refine-next + triangulate at 453x224 (bottle), per new image; paper: 1.9 s per image for the analysis; anchor: bare OpenEXR reads"
 A=$W/speed-453x224
 # a session made by another build is made again: its caches (inner products, analysis) may be of another format, and
@@ -245,7 +246,7 @@ pages=$(( ($(stat -c %s "$A/cache/analysis/0.exr.f32") + 4095) / 4096 ))  # of a
 for j in $timed_its; do
   # each figure the median of its three rounds
   awk -v j=$j -v m="$m" -v pages="$pages" '
-    function med(name,   i, k, t, v) {  # the median of the rounds values v[name, 1..k]
+    function med(name,   i, k, t, v) {  # the median of the rounds values val[name, 1..k_]
       for (i = 1; i <= k_; i++) v[i] = val[name, i]
       for (i = 2; i <= k_; i++) for (k = i; k > 1 && v[k - 1] > v[k]; k--) { t = v[k]; v[k] = v[k - 1]; v[k - 1] = t }
       return k_ % 2 ? v[(k_ + 1) / 2] : (v[k_ / 2] + v[k_ / 2 + 1]) / 2
