@@ -98,6 +98,11 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   jq -e '.stopped | startswith("no triangle left")' d/iter/030/set.json
   echo "diffuse sphere: $nd directions, bottle: $nb" >&3
   [ $((nd - 256)) -lt $(((nb - 256) / 3)) ]  # fewer than a third of the bottle's additions
+  # the summary counts the iterations that added directions, not the ones that carried the stopped set on
+  last=$(jq '[.directions[].iteration] | max' d/iter/030/set.json)
+  [ "$last" -lt 30 ]
+  run adaptive -s SESSION=d SCENE=diffuse-sphere N0=256 ITERATIONS=30 TOLERANCE=0.005 WIDTH=32 HEIGHT=32 summary
+  [[ "${lines[0]}" == "adaptive   $nd directions after $last iterations from 256 (the set carried on unchanged to iteration 30), stopped: no triangle left"* ]]
 }
 
 @test "adaptive.mk LIGHT_AWARE=1: the iterations refine where the target light is" {
