@@ -156,6 +156,30 @@ SH
   for b in $(cat taken.txt); do cmp "$b" "shots.before/${b#shots/}"; done
 }
 
+@test "capture: a step with nothing left to shoot needs no receiver (a stopped session carried on, a re-run after the last bracket)" {
+  cd "$BATS_FILE_TMPDIR"
+  mkdir -p done && cd done
+  cp -r ../sim/rig ../sim/calibration.json ../sim/response.json .
+  fixed-pattern -n 3 --seed 5 -o set.json
+  capture set.json --camera sim:board --plan plan.json -o first.json 2>/dev/null  # through the sim DMX: every image
+  cp images/1.exr one.exr
+  # olad is not running: with every image there the step sends no frame, so it needs none ...
+  run --separate-stderr capture set.json --dmx ola:1 --camera sim:board --plan plan.json -o again.json
+  [ "$status" -eq 0 ] || { echo "$stderr"; false; }
+  cmp <(jq -S .images first.json) <(jq -S .images again.json)
+  # ... nor with every bracket taken and one still to merge (killed between the last bracket and its merge)
+  rm images/1.exr
+  run --separate-stderr capture set.json --dmx ola:1 --camera sim:board --plan plan.json -o merged.json
+  [ "$status" -eq 0 ] || { echo "$stderr"; false; }
+  cmp one.exr images/1.exr
+  # ... and with a bracket to take it does: the one line, and nothing written
+  rm -r images/2.exr shots/2
+  run --separate-stderr capture set.json --dmx ola:1 --camera sim:board --plan plan.json -o shot.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error capture ola:1 "olad is not running (nothing answers on localhost:9010): start it"
+  [ ! -e shot.json ] && [ ! -e images/2.exr ] && [ ! -e shots/2 ]
+}
+
 @test "capture: no arguments print usage and exit 2; --help exits 0; olad with nothing patched is one line" {
   run --separate-stderr capture
   [ "$status" -eq 2 ]

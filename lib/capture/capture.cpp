@@ -71,8 +71,20 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       std::fprintf(stderr, "%s: --exposures-ms: %g ms is not a multiple of 20 ms: 50 Hz mains flicker may show\n",
                    tool.c_str(), t * 1000);
 
+  // What is there already: an image whole (kept), or a complete bracket to merge. Only a direction with neither is
+  // aimed and shot, so a step with nothing left to shoot (a session that stopped early and carries its set on, or a
+  // re-run after a kill once every bracket was taken) needs no receiver and no camera.
+  const auto image_of = [&](int id) { return req.images + "/" + std::to_string(id) + ".exr"; };
+  const auto bracket_of = [&](int id) { return req.shots + "/" + std::to_string(id) + "/bracket.json"; };
+  std::vector<char> kept(set.ids.size(), 0);
+  bool any_shot = false;
+  for (size_t i = 0; i < set.ids.size(); ++i) {
+    // a real or exec camera gives its own size; the manifest checks that it kept it
+    kept[i] = req.merge && keep_existing_image(tool, image_of(set.ids[i]), sim ? req.width : 0, sim ? req.height : 0);
+    any_shot = any_shot || (!kept[i] && (req.dry_run || !bracket_complete(bracket_of(set.ids[i]))));
+  }
   // the DMX output first: a receiver that is not there stops the step before anything is written
-  DmxLink link(target, static_cast<uint8_t>(state.sequence), req.keep_alive_s);
+  DmxLink link(any_shot ? target : parse_dmx_target("sim"), static_cast<uint8_t>(state.sequence), req.keep_alive_s);
 
   // the order: the plan kept beside the record (made now for the directions still without an image), then any other
   std::vector<int> order;
@@ -112,11 +124,10 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
     if (!index.count(id))
       throw Error(req.plan, "shots", "names id " + std::to_string(id) + ", which " + req.set_path + " has not");
     const size_t i = index[id];
-    const std::string image = req.images + "/" + std::to_string(id) + ".exr";
-    // a real or exec camera gives its own size; the manifest checks that it kept it
-    if (req.merge && keep_existing_image(tool, image, sim ? req.width : 0, sim ? req.height : 0)) continue;
+    const std::string image = image_of(id);
+    if (kept[i]) continue;
     const std::string dir = req.shots + "/" + std::to_string(id);
-    const std::string aim_path = dir + "/aim.json", bracket_path = dir + "/bracket.json";
+    const std::string aim_path = dir + "/aim.json", bracket_path = bracket_of(id);
     std::string kernel = set.kernels[i].empty() ? "narrow" : set.kernels[i];
     if (req.dry_run || !bracket_complete(bracket_path)) {
       std::filesystem::create_directories(dir, ec);
