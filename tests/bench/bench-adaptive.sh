@@ -14,7 +14,7 @@
 # typical light direction sees. Then refine-next + triangulate per new image at the paper's resolution, 453x224.
 # MAPS and ENVMAPS name other maps (e.g. ENVMAPS=../shared/data/envmaps MAPS="courtyard forest interior night sunrise",
 # maps no choice was made in); SPEED=0 leaves out the speed section.
-# Tables on stdout, CSV in build/bench/ (in BENCH_WORK when it is given).
+# Under each table the sessions' wall and CPU time. Tables on stdout, CSV in build/bench/ (in BENCH_WORK when it is given).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 B=$ROOT/bin
@@ -42,6 +42,11 @@ mkdir -p "${CSV%/*}"
 ring_count() {  # RING M -> the count of the start's horizon ring (0: none)
   if [ "$1" = 0 ]; then echo 0; else "$B/fixed-pattern" -n 2 --horizon-ring "$1" --ring-multiple "$2" | jq .pattern.horizon_ring.count; fi
 }
+session_timed() {  # "METHOD N" CMD...: CMD run, its "METHOD N wall user sys" (s, children included) added to times.txt
+  local TIMEFORMAT="$1 %3R %3U %3S"
+  shift
+  { time "$@" 2>&3; } 3>&2 2>> "$W/times.txt"
+}
 echo "method,scene,seed,n,point_relative_sse,env_geomean,env_mean,point_median$(printf ',env_%s' $MAPS)" > "$CSV"
 
 for scene in $SCENES; do
@@ -54,13 +59,14 @@ for scene in $SCENES; do
   fi
   relit_truth "$R/$ENV_KEY" "$scene" "$RES" "$ENV_REF_N" 1001
   : > "$W/closest.txt"
+  : > "$W/times.txt"  # "method n wall user sys" per session: the tables' speed beside their error
   for seed in $SEEDS; do
     for n in $NS; do
       S=$W/fixed-$scene-$RES-$n-$seed
       rm -rf "$S"; mkdir -p "$S/images"
-      "$B/fixed-pattern" -n "$n" --seed "$seed" -o "$S/set.json"
-      "$B/rig-render" --scene "$scene" --set "$S/set.json" --out-dir "$S/images" --width "$RES" --height "$RES" -q
-      "$B/triangulate" "$S/set.json" -o "$S/tri.json"
+      session_timed "fixed $n" bash -c '"$1/fixed-pattern" -n "$2" --seed "$3" -o "$4/set.json" &&
+        "$1/rig-render" --scene "$5" --set "$4/set.json" --out-dir "$4/images" --width "$6" --height "$6" -q &&
+        "$1/triangulate" "$4/set.json" -o "$4/tri.json"' _ "$B" "$n" "$seed" "$S" "$scene" "$RES"
       echo "fixed,$scene,$seed,$n,$(evaluate "$scene" "$S/tri.json" "$S/images" | tr ' ' ,)" >> "$CSV"
     done
     n0=${N0:-$(awk '$1 == "N0" && $2 == "?=" { print $3 }' "$ROOT/pipelines/adaptive.mk")}
@@ -75,7 +81,7 @@ for scene in $SCENES; do
         rm -rf "$A"
         it=$(( (n - n0 - $(ring_count "$n" "$m")) / m ))
         L=$A/iter/$(printf %03d $it)
-        make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" RING="$n" ITERATIONS=$it \
+        session_timed "adaptive $n" make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" RING="$n" ITERATIONS=$it \
           TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH="$RES" HEIGHT="$RES" "$L/capture.json" "$L/tri.json" >/dev/null 2>&1
         echo "adaptive,$scene,$seed,$n,$(evaluate "$scene" "$L/tri.json" "$A/images" | tr ' ' ,)" >> "$CSV"
       done
@@ -86,7 +92,7 @@ for scene in $SCENES; do
     rm -rf "$A"
     k=$(ring_count "$ring_opt" "$m")
     iters=$(( (1024 - n0 - k) / m ))
-    make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" ITERATIONS=$iters \
+    session_timed "adaptive 1024" make -s --no-print-directory -f "$ROOT/pipelines/adaptive.mk" SESSION="$A" SCENE="$scene" SEED="$seed" N0="$n0" M="$m" ITERATIONS=$iters \
       TOLERANCE=0 PLATEAU=0 PATIENCE=3 WIDTH="$RES" HEIGHT="$RES" "$A/iter/$(printf %03d $iters)/capture.json" "$A/iter/$(printf %03d $iters)/tri.json" >/dev/null 2>&1
     for j in $(seq 0 $iters); do
       jj=$(printf %03d "$j")
@@ -138,6 +144,14 @@ for scene in $SCENES; do
     c=$((c + 1)); line="$line;"
   done
   echo "$line"
+  # speed beside the error: each session's wall and CPU time (user + sys, the virtual capture included), the median
+  # over the seeds
+  echo "  sessions, wall / CPU s (median over the seeds; rendering the images included): $(awk '
+    { k = $1 " " $2; v[k, ++c[k]] = $3 " " $4 + $5; if (!(k in seen)) { seen[k] = 1; order[++nk] = k } }
+    function med(k, f,   i, j, t, a) { for (i = 1; i <= c[k]; i++) { split(v[k, i], t, " "); a[i] = t[f] }
+      for (i = 2; i <= c[k]; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t[0] = a[j]; a[j] = a[j - 1]; a[j - 1] = t[0] }
+      return c[k] % 2 ? a[(c[k] + 1) / 2] : (a[c[k] / 2] + a[c[k] / 2 + 1]) / 2 }
+    END { for (i = 1; i <= nk; i++) printf "%s%s %.1f / %.1f", (i > 1 ? "; " : ""), order[i], med(order[i], 1), med(order[i], 2) }' "$W/times.txt")"
   [ "$ring_opt" = budget ] && continue
   # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
   for x in "adaptive $(( n0 + k + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \
