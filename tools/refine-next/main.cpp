@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
     // it (none in a first set, or one made without auto: the count starts at m / 4)
     if (opt.explore_auto && set_doc.contains("refinement"))
       opt.exploration = set_doc["refinement"].value("exploration", rf::json());
+    set_doc = rf::json();  // read: the documents written below reuse its memory
     const rf::RefineResult r =
         rf::with_file(set_path, [&] { return rf::refine(set, tri, opt, cache, inner, prev_estimate, prev_plateau); });
     rf::json errors = rf::errors_to_json(r, tri, opt.measure, opt.explore_auto);
@@ -175,6 +176,7 @@ int main(int argc, char** argv) {
     // all three or none: errors and inner products first, the next set (the make target) last
     std::vector<std::pair<std::string, std::string>> files{
         {errors_path, rf::manifest_text(errors_path, errors, "errors")}};
+    errors = rf::json();  // its text is all that is left to write: the next documents reuse its memory
     if (!inner_out.empty())
       files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::inner_to_json(inner, config), "inner"));
     rf::json next = rf::set_to_json(r.next);
