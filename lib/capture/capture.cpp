@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -76,13 +77,13 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   // re-run after a kill once every bracket was taken) needs no receiver and no camera.
   const auto image_of = [&](int id) { return req.images + "/" + std::to_string(id) + ".exr"; };
   const auto bracket_of = [&](int id) { return req.shots + "/" + std::to_string(id) + "/bracket.json"; };
-  std::vector<char> kept(set.ids.size(), 0);
-  bool any_shot = false;
+  std::vector<char> kept(set.ids.size(), 0), to_shoot(set.ids.size(), 0);
   for (size_t i = 0; i < set.ids.size(); ++i) {
     // a real or exec camera gives its own size; the manifest checks that it kept it
     kept[i] = req.merge && keep_existing_image(tool, image_of(set.ids[i]), sim ? req.width : 0, sim ? req.height : 0);
-    any_shot = any_shot || (!kept[i] && (req.dry_run || !bracket_complete(bracket_of(set.ids[i]))));
+    to_shoot[i] = !kept[i] && (req.dry_run || !bracket_complete(bracket_of(set.ids[i])));
   }
+  const bool any_shot = std::find(to_shoot.begin(), to_shoot.end(), 1) != to_shoot.end();
   // the DMX output first: a receiver that is not there stops the step before anything is written
   DmxLink link(any_shot ? target : parse_dmx_target("sim"), static_cast<uint8_t>(state.sequence), req.keep_alive_s);
 
@@ -129,7 +130,7 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
     const std::string dir = req.shots + "/" + std::to_string(id);
     const std::string aim_path = dir + "/aim.json", bracket_path = bracket_of(id);
     std::string kernel = set.kernels[i].empty() ? "narrow" : set.kernels[i];
-    if (req.dry_run || !bracket_complete(bracket_path)) {
+    if (to_shoot[i]) {
       std::filesystem::create_directories(dir, ec);
       if (ec) throw Error(dir, "", "cannot create the folder: " + ec.message());
       if (!rigless) {
