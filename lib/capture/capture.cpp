@@ -22,6 +22,7 @@
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
 #include "device/gphoto.hpp"
+#include "field/field.hpp"
 #include "hdr/bracket.hpp"
 #include "image/exr.hpp"
 #include "sphere/direction_set.hpp"
@@ -75,12 +76,12 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   // What is there already: an image whole (kept), or a complete bracket to merge. Only a direction with neither is
   // aimed and shot, so a step with nothing left to shoot (a session that stopped early and carries its set on, or a
   // re-run after a kill once every bracket was taken) needs no receiver and no camera.
-  const auto image_of = [&](int id) { return req.images + "/" + std::to_string(id) + ".exr"; };
   const auto bracket_of = [&](int id) { return req.shots + "/" + std::to_string(id) + "/bracket.json"; };
   std::vector<char> kept(set.ids.size(), 0), to_shoot(set.ids.size(), 0);
   for (size_t i = 0; i < set.ids.size(); ++i) {
     // a real or exec camera gives its own size; the manifest checks that it kept it
-    kept[i] = req.merge && keep_existing_image(tool, image_of(set.ids[i]), sim ? req.width : 0, sim ? req.height : 0);
+    kept[i] = req.merge &&
+              keep_existing_image(tool, image_path(req.images, set.ids[i]), sim ? req.width : 0, sim ? req.height : 0);
     to_shoot[i] = !kept[i] && (req.dry_run || !bracket_complete(bracket_of(set.ids[i])));
   }
   const bool any_shot = std::find(to_shoot.begin(), to_shoot.end(), 1) != to_shoot.end();
@@ -125,7 +126,7 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
     if (!index.count(id))
       throw Error(req.plan, "shots", "names id " + std::to_string(id) + ", which " + req.set_path + " has not");
     const size_t i = index[id];
-    const std::string image = image_of(id);
+    const std::string image = image_path(req.images, id);
     if (kept[i]) continue;
     const std::string dir = req.shots + "/" + std::to_string(id);
     const std::string aim_path = dir + "/aim.json", bracket_path = bracket_of(id);
@@ -223,7 +224,7 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   json images = json::array();
   int w = 0, h = 0;
   for (size_t i = 0; i < set.ids.size(); ++i) {
-    const std::string file = req.images + "/" + std::to_string(set.ids[i]) + ".exr";
+    const std::string file = image_path(req.images, set.ids[i]);
     const auto [iw, ih] = exr_size(file);
     if (i == 0) w = iw, h = ih;
     if (iw != w || ih != h)
