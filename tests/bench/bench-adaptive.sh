@@ -42,6 +42,7 @@ mkdir -p "${CSV%/*}"
 ring_count() {  # RING M -> the count of the start's horizon ring (0: none)
   if [ "$1" = 0 ]; then echo 0; else "$B/fixed-pattern" -n 2 --horizon-ring "$1" --ring-multiple "$2" | jq .pattern.horizon_ring.count; fi
 }
+median() { sort -g | awk '{ a[NR] = $1 } END { print NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 session_timed() {  # "METHOD N" CMD...: CMD run, its "METHOD N wall user sys" (s, children included) added to times.txt
   local TIMEFORMAT="$1 %3R %3U %3S"
   shift
@@ -146,12 +147,13 @@ for scene in $SCENES; do
   echo "$line"
   # speed beside the error: each session's wall and CPU time (user + sys, the virtual capture included), the median
   # over the seeds
-  echo "  sessions, wall / CPU s (median over the seeds; rendering the images included): $(awk '
-    { k = $1 " " $2; v[k, ++c[k]] = $3 " " $4 + $5; if (!(k in seen)) { seen[k] = 1; order[++nk] = k } }
-    function med(k, f,   i, j, t, a) { for (i = 1; i <= c[k]; i++) { split(v[k, i], t, " "); a[i] = t[f] }
-      for (i = 2; i <= c[k]; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t[0] = a[j]; a[j] = a[j - 1]; a[j - 1] = t[0] }
-      return c[k] % 2 ? a[(c[k] + 1) / 2] : (a[c[k] / 2] + a[c[k] / 2 + 1]) / 2 }
-    END { for (i = 1; i <= nk; i++) printf "%s%s %.1f / %.1f", (i > 1 ? "; " : ""), order[i], med(order[i], 1), med(order[i], 2) }' "$W/times.txt")"
+  line="  sessions, wall / CPU s (median over the seeds; rendering the images included):"
+  while read -r what; do
+    w=$(awk -v k="$what" '$1 " " $2 == k { print $3 }' "$W/times.txt" | median)
+    c=$(awk -v k="$what" '$1 " " $2 == k { print $4 + $5 }' "$W/times.txt" | median)
+    line="$line $what $(printf '%.1f / %.1f' "$w" "$c");"
+  done < <(awk '!seen[$1 " " $2]++ { print $1, $2 }' "$W/times.txt")
+  echo "${line%;}"
   [ "$ring_opt" = budget ] && continue
   # Fig. 15: Delaunay edge angles of the final adaptive set (first seed) and the fixed 1024 pattern
   for x in "adaptive $(( n0 + k + iters * m )):$W/adaptive-$scene-$RES-${SEEDS%% *}/iter/$(printf %03d $iters)/tri.json" \
