@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "field/field.hpp"
 
 namespace rf {
 
@@ -136,7 +137,7 @@ json plan_document(const DirectionSet& set, const std::string& set_path, const R
   for (size_t i = 0; i < set.ids.size(); ++i) {
     const int it = scope.by_iteration ? set.inserted[i] : 0;
     if ((scope.only_iteration < 0 || set.inserted[i] == scope.only_iteration) &&
-        (scope.missing.empty() || !file_exists(scope.missing + "/" + std::to_string(set.ids[i]) + ".exr")))
+        (scope.missing.empty() || !file_exists(image_path(scope.missing, set.ids[i]))))
       groups[it].push_back(i);
   }
   if (groups.empty() && !scope.missing.empty()) groups[0];  // every image there: nothing to plan

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "field/field.hpp"
 #include "hdr/bracket.hpp"
 #include "image/jpeg.hpp"
 #include "image/png.hpp"
@@ -192,7 +193,7 @@ DenseSource open_dense_source(const std::string& spec, std::vector<std::string>*
   s.kernel = set.kernels.empty() ? "" : set.kernels[0];
   s.ids = set.ids;
   s.dirs = set.dirs;
-  for (int id : set.ids) s.files.push_back(spec + "/images/" + std::to_string(id) + ".exr");
+  for (int id : set.ids) s.files.push_back(image_path(spec + "/images", id));
   return s;
 }
 

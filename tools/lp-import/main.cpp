@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
+#include "field/field.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
       img.attrs["phi_rad"] = rf::attr_number(rf::phi_of(src.dirs[i]));
       img.attrs["convention"] = src.convention;
       img.attrs["source"] = src.files[i];
-      rf::write_exr(out_dir + "/images/" + std::to_string(src.ids[i]) + ".exr", img, rf::PixelFormat::float32);
+      rf::write_exr(rf::image_path(out_dir + "/images", src.ids[i]), img, rf::PixelFormat::float32);
       set.ids.push_back(src.ids[i]);
       set.dirs.push_back(src.dirs[i]);
       set.kernels.push_back(src.kernel);

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
+#include "field/field.hpp"
 #include "sphere/direction_set.hpp"
 
 int main(int argc, char** argv) {
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
       const int k = answer[i];
       const double off = rf::angle_between(src.dirs[k], set.dirs[i]);
       if (off > 1e-6) ++moved, worst = std::max(worst, off);
-      const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
+      const std::string path = rf::image_path(out_dir, set.ids[i]);
       if (!rf::keep_existing_image(tool.name(), path, first.width, first.height)) {
         const rf::Image img = rf::replayed_image(src, k, set.ids[i], set.dirs[i], first);
         width = img.width, height = img.height;

@@ -11,6 +11,7 @@
 #include "core/files.hpp"
 #include "core/manifest.hpp"
 #include "core/progress.hpp"
+#include "field/field.hpp"
 #include "sim/scene.hpp"
 #include "sphere/direction_set.hpp"
 
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
     };
     if (id >= 0) {
       const size_t i = rf::index_of(set, id, set_path);
-      const std::string path = !out.empty() ? out : out_dir + "/" + std::to_string(id) + ".exr";
+      const std::string path = !out.empty() ? out : rf::image_path(out_dir, id);
       rf::with_file(set_path, [&] { render_one(set.dirs[i], id, path, spec_of(i)); });
       return;
     }
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
     rf::Progress progress(tool.name(), "images", set.ids.size(), quiet);
     rf::json imgs = rf::json::array();
     for (size_t i = 0; i < set.ids.size(); ++i) {
-      const std::string path = out_dir + "/" + std::to_string(set.ids[i]) + ".exr";
+      const std::string path = rf::image_path(out_dir, set.ids[i]);
       if (!rf::keep_existing_image(tool.name(), path, opt.width, opt.height))
         rf::with_file(set_path, [&] { render_one(set.dirs[i], set.ids[i], path, spec_of(i)); });
       imgs.push_back({{"id", set.ids[i]},
