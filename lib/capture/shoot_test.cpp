@@ -84,7 +84,6 @@ TEST(Camera, ResponseNoiseAndSaturation) {
   EXPECT_EQ(f.rgb[3], std::lround(255 * std::pow(40 * 0.001 * 0.5, 1 / 2.2)));
   EXPECT_EQ(f.rgb[6], std::lround(255 * std::pow(40 * 0.02 * 0.5, 1 / 2.2)));
   EXPECT_EQ(f.rgb[9], 255);  // saturated
-  EXPECT_NEAR(camera_inverse(m, 64), std::pow(0.5, 2.2), 1e-15);
   // with noise: deterministic per frame seed, different between frames, centred on the curve
   m.full_well = 20000;
   Image flat;

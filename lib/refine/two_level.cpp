@@ -79,11 +79,6 @@ std::array<double, 3> scale_from_sums(const Triangulation& tri, int i, const std
 }
 }  // namespace
 
-std::array<double, 3> wide_scale(const Triangulation& tri, int i, const std::vector<std::array<double, 3>>& narrow,
-                                 const Image& wide) {
-  return scale_from_sums(tri, i, narrow, pixel_sums(wide));
-}
-
 WideScale parse_wide_scale(const std::string& name) {
   if (name == "local") return WideScale::local;
   if (name == "global") return WideScale::global;

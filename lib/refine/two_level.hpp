@@ -27,19 +27,12 @@ std::vector<int> kernel_by_density(const Triangulation& tri, const std::vector<K
 // "narrow:4.286,frost:6.923,wide": limits in degrees, the last without one.
 std::vector<KernelStep> parse_kernel_ladder(const std::string& text);
 
-// Per-channel scale for the wide image of vertex i: the mean, over i and its one-ring, of the narrow images'
-// per-channel pixel sums, divided by the wide image's per-channel pixel sum (1 where that sum is 0).
-// (two-level combine --scale global uses one factor: the sum of these means over all wide images divided by the
-// sum of their pixel sums; it corrects the kernels' brightness ratio without following local changes.)
-// narrow_sums: per vertex, the per-channel pixel sums of its narrow image.
-std::array<double, 3> wide_scale(const Triangulation& tri, int i, const std::vector<std::array<double, 3>>& narrow_sums,
-                                 const Image& wide);
-
 std::array<double, 3> pixel_sums(const Image& img);
 
 // How the wide images are scaled into the narrow field (two-level combine --scale).
 enum class WideScale {
-  local,   // per image, wide_scale: follows the field's local brightness (the paper's)
+  local,   // per image: the mean, over its vertex and the one-ring, of the narrow images' per-channel pixel sums,
+           // over the wide image's own (1 where that is 0); follows the field's local brightness (the paper's)
   global,  // one factor for all: the sum over the wide images of their local factor times their pixel sum, over
            // the sum of their pixel sums (the kernels' brightness ratio, what a real rig needs)
   none,

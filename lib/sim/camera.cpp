@@ -21,8 +21,6 @@ double gaussian(uint64_t key) {
 }
 }  // namespace
 
-double camera_inverse(const CameraModel& m, int code) { return std::pow(code / 128.0, m.gamma); }
-
 Image8 expose(const Image& radiance, double exposure_s, const CameraModel& m, uint64_t frame_seed) {
   Image8 out;
   out.width = radiance.width, out.height = radiance.height;

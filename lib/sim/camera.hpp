@@ -18,9 +18,6 @@ struct CameraModel {
   uint64_t seed = 1;
 };
 
-// f^-1 of the model, normalised like a recovered response (f^-1(128) = 1): for tests.
-double camera_inverse(const CameraModel& m, int code);
-
 Image8 expose(const Image& radiance, double exposure_s, const CameraModel& m, uint64_t frame_seed);
 
 }  // namespace rf
