@@ -109,7 +109,7 @@ summary: all
 	@jq -r '([.directions[].iteration] | max) as $$last | (if .stopped then $$last else .iteration end) as $$ran | "adaptive   \(.directions | length) directions after \($$ran) iterations from \([.directions[] | select(.iteration == 0)] | length)" + (if .iteration > $$ran then " (the set carried on unchanged to iteration \(.iteration))" else "" end) + (if .stopped then ", stopped: \(.stopped)" else "" end)' $(FINAL_SET)
 	@jq -r '.iteration as $$j | if .refinement.estimated_relative_error then "estimate   relative error \(.refinement.estimated_relative_error * 1e5 | round / 1e5), estimated from its own images (no reference) over the \([.directions[] | select(.iteration < $$j)] | length) directions before the last iteration; PLATEAU reads it" + (if .refinement.light then " (each direction weighted by the square of its share of the target light: the error where the light is, not the relit error)" else "" end) else empty end' $(FINAL_SET)
 	$(scheme_summary)
-	@jq -r '"error      $(EVAL_WHAT): total SSE \(.total_sse * 1000 | round / 1000), relative \(.relative_sse * 1e5 | round / 1e5)"' $(EVAL)
+	@jq -r '"error      $(EVAL_WHAT): total SSE \(.total_sse * 1000 | round / 1000), relative \(if .relative_sse == null then "undefined (the references are all black)" else .relative_sse * 1e5 | round / 1e5 end)"' $(EVAL)
 	@echo "files      $(FINAL_SET) (and iter/*/errors.json: the choices of every iteration)"
 	@echo "           $(RENDER)"
 	@echo "           $(EVAL)"

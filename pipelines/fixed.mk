@@ -37,7 +37,7 @@ summary: all
 	@jq -r '"weights    \(.light.file | split("/") | last) (\(.light.width)x\(.light.height) \(.light.projection), \(.scheme)): sum of k = \(.totals.sum_k | map(. * 10000 | round / 10000)), light from below the horizon dropped: \(.totals.dropped_fraction | map(. * 1000 | round / 10) | tostring)%"' $(WEIGHTS)
 	@if [ -n "$(REPLAY_SOURCE)" ]; then jq -r '"replay     the pattern moved onto \(.directions | length) directions of the source (each used once): up to \([.directions[].requested_angle_rad] | max * 57.29577951308232 * 100 | round / 100)°, median \([.directions[].requested_angle_rad] | sort | .[length / 2 | floor] * 57.29577951308232 * 100 | round / 100)°"' $(SET); fi
 	$(scheme_summary)
-	@jq -r '"error      $(EVAL_WHAT): total SSE \(.total_sse * 1000 | round / 1000), relative \(.relative_sse * 1e5 | round / 1e5), worst direction \(.max_sse * 1000 | round / 1000)"' $(EVAL)
+	@jq -r '"error      $(EVAL_WHAT): total SSE \(.total_sse * 1000 | round / 1000), relative \(if .relative_sse == null then "undefined (the references are all black)" else .relative_sse * 1e5 | round / 1e5 end), worst direction \(.max_sse * 1000 | round / 1000)"' $(EVAL)
 	@echo "files      $(SET)"
 	@echo "           $(CAPTURE) (images in $(SESSION)/images/)"
 	@echo "           $(TRI)"

@@ -105,6 +105,23 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   [[ "${lines[0]}" == "adaptive   $nd directions after $last iterations from 256 (the set carried on unchanged to iteration 30), stopped: no triangle left"* ]]
 }
 
+@test "adaptive.mk: an empty scene stops at its start, and the summary and the report say its relative error is undefined" {
+  # every image black: each is its neighbours' interpolation exactly, so no triangle is worth an image; the relative
+  # error (over the reference's energy, 0) is undefined, and is printed so, not as a number or a jq error
+  run --separate-stderr adaptive -s SESSION=e SCENE=empty N0=32 ITERATIONS=4 M=8 summary
+  [ "$status" -eq 0 ]
+  [[ "${lines[0]}" == "adaptive   32 directions after 0 iterations from 32 (the set carried on unchanged to iteration 4), stopped: no triangle left"* ]]
+  [[ "$output" == *"error      against 80 reference directions: total SSE 0, relative undefined (the references are all black)"* ]]
+  [[ "$stderr" == *"sse-eval: the references are all black: relative error undefined"* ]]
+  [ "$(ls e/images | wc -l)" -eq 32 ]
+  # the report: the error curve has no point above 0 for a log scale; the tables say undefined
+  run make --no-print-directory -s -f "$ROOT/pipelines/report.mk" SESSION=e MAPS="$ROOT/tests/data/envmaps/city.exr"
+  [ "$status" -eq 0 ]
+  [ -s e/report/plots/curve.png ]
+  [ "$(grep -c 'relative SSE undefined (a black reference)' e/report/index.html)" -ge 1 ]
+  grep -q '<td class=n>undefined (black references)</td>' e/report/index.html
+}
+
 @test "adaptive.mk LIGHT_AWARE=1: the iterations refine where the target light is" {
   # lit only in columns 16-31 of 64: phi from 0 to 90 degrees (latlong, phi = 180 - 360 (x + 0.5) / 64)
   make-test-exr quarter.exr 64 32 columns 16 32

@@ -23,6 +23,13 @@ fixed() { make --no-print-directory -f "$ROOT/pipelines/fixed.mk" WIDTH=24 HEIGH
   [[ "$output" == *"pattern    24 directions (spiral mode): nearest neighbour min "*"°, mean "*"°"$'\n'* ]]
 }
 
+@test "fixed.mk: an empty scene's relative error is printed as undefined" {
+  # every reference black: the relative SSE (over the reference's energy, 0) is undefined, and the summary says so
+  run --separate-stderr fixed -s SESSION=e SCENE=empty N=32 summary
+  [ "$status" -eq 0 ]
+  [[ "$output" == *"error      against 150 reference directions: total SSE 0, relative undefined (the references are all black), worst direction 0"* ]]
+}
+
 @test "fixed.mk: a lost step is redone alone and the result is byte-identical" {
   fixed SESSION=a N=64 >/dev/null 2>&1
   cp -r a ref

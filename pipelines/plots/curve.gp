@@ -7,7 +7,10 @@ set output out
 set title "total squared error against the dense reference"
 set xlabel "images"
 set ylabel "total SSE"
-set logscale y
+# a log scale needs an error above 0 somewhere: a scene that is black everywhere (the virtual rig's empty scene) has none
+files = ""
+do for [i = 1:words(names)] { files = files . " " . sprintf("%s/%s-curve.dat", dir, word(names, i)) }
+if (system("awk '$2 > 0 { n++ } END { print n + 0 }'" . files) + 0 > 0) { set logscale y } else { set yrange [0:1] }
 set grid
 set key top right
 set datafile missing "?"
