@@ -154,6 +154,22 @@ setup() {
   [ ! -e n.json ]
 }
 
+@test "refine-next: a region or a box that does not fit the images is one line naming the sizes, and nothing written" {
+  run --separate-stderr refine-next set.json --tri tri.json --box 25 -o n.json --errors e.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error refine-next images/0.exr "box: is 25; it must be between 1 and the shorter side of the 24x24 region analysed (a smaller --box or BOX)"
+  run --separate-stderr refine-next set.json --tri tri.json --roi 4,4,20,8 --box 9 -o n.json --errors e.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error refine-next images/0.exr "box: is 9; it must be between 1 and the shorter side of the 20x8 region analysed"
+  run --separate-stderr refine-next set.json --tri tri.json --roi 10,0,20,24 -o n.json --errors e.json
+  [ "$status" -eq 1 ]
+  assert_one_line_error refine-next images/0.exr "roi: does not fit in the 24x24 image"
+  [ ! -e n.json ] && [ ! -e e.json ]
+  # the largest box that fits is accepted
+  refine-next set.json --tri tri.json --roi 4,4,20,8 --box 8 -m 4 -o n.json --errors e.json
+  [ "$(jq '.directions | length' n.json)" -eq 68 ]
+}
+
 @test "refine-next --pool: each new direction is the unused source direction nearest the circumcentre, inside the circumcircle" {
   mkdir -p dense/images
   fixed-pattern -n 400 --seed 9 -o dense/set.json

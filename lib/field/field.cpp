@@ -66,7 +66,10 @@ Image crop_and_box(const Image& img, const Roi& roi_in, int box, const std::stri
   if (roi.x < 0 || roi.y < 0 || roi.w <= 0 || roi.h <= 0 || roi.x + roi.w > img.width || roi.y + roi.h > img.height)
     throw Error(path, "roi",
                 "does not fit in the " + std::to_string(img.width) + "x" + std::to_string(img.height) + " image");
-  if (box < 1 || box > std::min(roi.w, roi.h)) throw Error(path, "box", "must be between 1 and the region's side");
+  if (box < 1 || box > std::min(roi.w, roi.h))
+    throw Error(path, "box",
+                "is " + std::to_string(box) + "; it must be between 1 and the shorter side of the " +
+                    std::to_string(roi.w) + "x" + std::to_string(roi.h) + " region analysed (a smaller --box or BOX)");
   Image out;
   out.width = roi.w / box, out.height = roi.h / box, out.attrs = img.attrs;
   out.rgb.assign(static_cast<size_t>(out.width) * out.height * 3, 0.f);
