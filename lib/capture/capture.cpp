@@ -41,6 +41,86 @@ std::string ids_list(const std::vector<int>& ids) {
   return ids.size() > 10 ? s + " ..." : s;
 }
 
+// The order of the shots: the plan kept beside the record (made now for the directions still without an image),
+// then any other direction of the set; and the head the plan chose for each of its shots.
+struct CaptureOrder {
+  std::vector<int> ids;
+  std::map<int, std::string> head;
+};
+
+CaptureOrder capture_order(const CaptureRequest& req, const DirectionSet& set, const Rig& rig,
+                           const RigCalibration& cal, const std::string& tool, const std::vector<std::string>& args) {
+  CaptureOrder order;
+  if (!req.rig.empty() && !req.plan.empty()) {
+    if (!file_exists(req.plan)) {
+      PlanScope scope;
+      scope.missing = req.images;
+      CaptureTimes times;
+      times.exposure_s = 0;
+      for (double t : req.exposures_s) times.exposure_s += t;
+      // from the heads at rest, not from where they are: where a killed step left them must not change the plan
+      // (its head choices change the images), so that a resumed session is the same as an uninterrupted one
+      json doc = plan_document(set, req.set_path, cal, rig, read_rig_state("", rig), scope, times);
+      doc["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration});
+      write_manifest(req.plan, doc, "plan");
+    }
+    const json plan = read_manifest(req.plan, "plan");  // kept: a range-for over a temporary's member would dangle
+    for (const auto& s : plan["shots"]) order.ids.push_back(s["id"]), order.head[s["id"]] = s["head"];
+  }
+  std::set<int> seen(order.ids.begin(), order.ids.end());
+  for (int id : set.ids)
+    if (seen.insert(id).second) order.ids.push_back(id);
+  return order;
+}
+
+// What hdr-shoot's record holds for one bracket (rf/bracket/1): the direction actually lit and the frames.
+json bracket_document(const CaptureRequest& req, int id, const std::string& kernel, const Shot& shot,
+                      const std::vector<std::string>& inputs, const std::string& tool,
+                      const std::vector<std::string>& args) {
+  json frames = json::array();
+  for (const auto& f : shot.frames)
+    frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
+  json doc{{"schema", "rf/bracket/1"},
+           {"camera", req.camera},
+           {"id", id},
+           {"kernel", kernel},
+           {"theta_rad", theta_of(shot.lit_dir)},
+           {"phi_rad", phi_of(shot.lit_dir)},
+           {"frames", frames}};
+  doc["producer"] = producer(tool, args, inputs);
+  return doc;
+}
+
+// The step's record (rf/capture/1): every image of the set, all of one size.
+json capture_document(const CaptureRequest& req, const DirectionSet& set, bool rigless, const std::string& tool,
+                      const std::vector<std::string>& args) {
+  json images = json::array();
+  int w = 0, h = 0;
+  for (size_t i = 0; i < set.ids.size(); ++i) {
+    const std::string file = image_path(req.images, set.ids[i]);
+    const auto [iw, ih] = exr_size(file);
+    if (i == 0) w = iw, h = ih;
+    if (iw != w || ih != h)
+      throw Error(file, "",
+                  "is " + std::to_string(iw) + "x" + std::to_string(ih) + ", the first image " + std::to_string(w) +
+                      "x" + std::to_string(h) + ": the camera changed its size mid-session");
+    json e{{"id", set.ids[i]}, {"file", file}, {"theta_rad", theta_of(set.dirs[i])}, {"phi_rad", phi_of(set.dirs[i])}};
+    if (!set.kernels[i].empty()) e["kernel"] = set.kernels[i];
+    images.push_back(e);
+  }
+  json doc{{"schema", "rf/capture/1"},
+           {"camera", rigless ? "hdr-" + req.camera : "rig:" + req.camera + " (dmx " + req.dmx + ")"},
+           {"kernel", set.kernels.empty() || set.kernels[0].empty() ? "narrow" : set.kernels[0]},
+           {"width", w},
+           {"height", h},
+           {"set", req.set_path},
+           {"images", images}};
+  doc["producer"] = producer(tool, args,
+                             rigless ? std::vector<std::string>{req.set_path, req.response}
+                                     : std::vector<std::string>{req.set_path, req.rig, req.calibration, req.response});
+  return doc;
+}
+
 }  // namespace
 
 RigLock::RigLock(const std::string& path, const std::string& tool) {
@@ -88,28 +168,7 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   // the DMX output first: a receiver that is not there stops the step before anything is written
   DmxLink link(any_shot ? target : parse_dmx_target("sim"), static_cast<uint8_t>(state.sequence), req.keep_alive_s);
 
-  // the order: the plan kept beside the record (made now for the directions still without an image), then any other
-  std::vector<int> order;
-  std::map<int, std::string> plan_head;
-  if (!rigless && !req.plan.empty()) {
-    if (!file_exists(req.plan)) {
-      PlanScope scope;
-      scope.missing = req.images;
-      CaptureTimes times;
-      times.exposure_s = 0;
-      for (double t : req.exposures_s) times.exposure_s += t;
-      // from the heads at rest, not from where they are: where a killed step left them must not change the plan
-      // (its head choices change the images), so that a resumed session is the same as an uninterrupted one
-      json doc = plan_document(set, req.set_path, cal, rig, read_rig_state("", rig), scope, times);
-      doc["producer"] = producer(tool, args, {req.set_path, req.rig, req.calibration});
-      write_manifest(req.plan, doc, "plan");
-    }
-    const json plan = read_manifest(req.plan, "plan");  // kept: a range-for over a temporary's member would dangle
-    for (const auto& s : plan["shots"]) order.push_back(s["id"]), plan_head[s["id"]] = s["head"];
-  }
-  std::set<int> seen(order.begin(), order.end());
-  for (int id : set.ids)
-    if (seen.insert(id).second) order.push_back(id);
+  const CaptureOrder order = capture_order(req, set, rig, cal, tool, args);
   std::map<int, size_t> index;
   for (size_t i = 0; i < set.ids.size(); ++i) index[set.ids[i]] = i;
 
@@ -119,10 +178,10 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
   std::error_code ec;
   std::filesystem::create_directories(req.images, ec);
   if (ec) throw Error(req.images, "", "cannot create the folder: " + ec.message());
-  Progress progress(tool, "directions", order.size(), false);
-  for (size_t k = 0; k < order.size(); ++k) {
+  Progress progress(tool, "directions", order.ids.size(), false);
+  for (size_t k = 0; k < order.ids.size(); ++k) {
     progress.update(k);
-    const int id = order[k];
+    const int id = order.ids[k];
     if (!index.count(id))
       throw Error(req.plan, "shots", "names id " + std::to_string(id) + ", which " + req.set_path + " has not");
     const size_t i = index[id];
@@ -135,7 +194,8 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
       std::filesystem::create_directories(dir, ec);
       if (ec) throw Error(dir, "", "cannot create the folder: " + ec.message());
       if (!rigless) {
-        const std::string head = plan_head.count(id) ? plan_head[id] : "";
+        const auto head_it = order.head.find(id);
+        const std::string head = head_it != order.head.end() ? head_it->second : "";
         AimResult a;
         try {
           a = aim_rig(rig, req.rig, cal, req.calibration, state, set.dirs[i], kernel, head);
@@ -181,19 +241,10 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
           sr, req.min_exposure_s, &added);
       link.check();
       if (!added.empty()) extended.push_back(id);
-      json frames = json::array();
-      for (const auto& f : shot.frames)
-        frames.push_back({{"file", f.file}, {"exposure_s", f.exposure_s}, {"label", f.label}});
-      json doc{{"schema", "rf/bracket/1"},
-               {"camera", req.camera},
-               {"id", id},
-               {"kernel", kernel},
-               {"theta_rad", theta_of(shot.lit_dir)},
-               {"phi_rad", phi_of(shot.lit_dir)},
-               {"frames", frames}};
-      doc["producer"] =
-          producer(tool, args,
-                   rigless ? std::vector<std::string>{req.set_path} : std::vector<std::string>{req.set_path, aim_path});
+      const json doc = bracket_document(
+          req, id, kernel, shot,
+          rigless ? std::vector<std::string>{req.set_path} : std::vector<std::string>{req.set_path, aim_path}, tool,
+          args);
       write_manifest(bracket_path, doc, "bracket");
       ++taken;
     }
@@ -208,7 +259,7 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
     ++merged;
     if (st.saturated) clipped.push_back(id);
   }
-  progress.update(order.size());
+  progress.update(order.ids.size());
   if (!extended.empty())
     std::fprintf(stderr,
                  "%s: %zu of %d brackets went on below the shortest exposure given, down to at most %g ms, where "
@@ -221,31 +272,7 @@ void capture(const CaptureRequest& req, const std::string& tool, const std::vect
                  tool.c_str(), clipped.size(), merged, ids_list(clipped).c_str());
   if (req.dry_run || !req.merge || req.record.empty()) return;
   // the manifest, last: its presence means every image is there
-  json images = json::array();
-  int w = 0, h = 0;
-  for (size_t i = 0; i < set.ids.size(); ++i) {
-    const std::string file = image_path(req.images, set.ids[i]);
-    const auto [iw, ih] = exr_size(file);
-    if (i == 0) w = iw, h = ih;
-    if (iw != w || ih != h)
-      throw Error(file, "",
-                  "is " + std::to_string(iw) + "x" + std::to_string(ih) + ", the first image " + std::to_string(w) +
-                      "x" + std::to_string(h) + ": the camera changed its size mid-session");
-    json e{{"id", set.ids[i]}, {"file", file}, {"theta_rad", theta_of(set.dirs[i])}, {"phi_rad", phi_of(set.dirs[i])}};
-    if (!set.kernels[i].empty()) e["kernel"] = set.kernels[i];
-    images.push_back(e);
-  }
-  json doc{{"schema", "rf/capture/1"},
-           {"camera", rigless ? "hdr-" + req.camera : "rig:" + req.camera + " (dmx " + req.dmx + ")"},
-           {"kernel", set.kernels.empty() || set.kernels[0].empty() ? "narrow" : set.kernels[0]},
-           {"width", w},
-           {"height", h},
-           {"set", req.set_path},
-           {"images", images}};
-  doc["producer"] = producer(tool, args,
-                             rigless ? std::vector<std::string>{req.set_path, req.response}
-                                     : std::vector<std::string>{req.set_path, req.rig, req.calibration, req.response});
-  write_manifest(req.record, doc, "capture");
+  write_manifest(req.record, capture_document(req, set, rigless, tool, args), "capture");
 }
 
 }  // namespace rf
