@@ -121,4 +121,16 @@ CLI::Validator non_negative() {
       "NON-NEGATIVE");
 }
 
+CLI::Validator count_or_auto(int max) {
+  return CLI::Validator(
+      [max](std::string& v) {
+        const bool count = !v.empty() && v.size() <= 9 && v.find_first_not_of("0123456789") == std::string::npos &&
+                           std::stoi(v) <= max;
+        return v == "auto" || count
+                   ? std::string()
+                   : "is \"" + v + "\"; expected a count from 0 to " + std::to_string(max) + ", or auto";
+      },
+      "COUNT|auto");
+}
+
 }  // namespace rf

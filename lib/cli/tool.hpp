@@ -27,6 +27,7 @@ class Tool {
 
 // An option check: a number above 0 (CLI11's PositiveNumber names the largest double in its message).
 CLI::Validator positive();
-CLI::Validator non_negative();  // a number of 0 or more
+CLI::Validator non_negative();          // a number of 0 or more
+CLI::Validator count_or_auto(int max);  // a whole number from 0 to max, or "auto"
 
 }  // namespace rf

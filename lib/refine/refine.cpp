@@ -2,14 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numeric>
 #include <set>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/manifest.hpp"
 #include "core/threads.hpp"
 #include "field/analysis_cache.hpp"
+#include "field/field.hpp"
 #include "image/exr.hpp"
 #include "refine/leave_one_out.hpp"
 #include "refine/projection.hpp"
@@ -28,6 +31,15 @@ InnerProducts inner_from_json(const json& doc, const json& config) {
   InnerProducts p;
   if (doc.value("images", json()) != config) return p;
   for (const auto& e : doc["pairs"]) p[{e[0].get<int>(), e[1].get<int>()}] = e[2].get<double>();
+  return p;
+}
+
+InnerProducts read_inner_cache(const std::string& path, const json& config, const std::string& tool) {
+  const json doc = read_manifest(path, "inner");
+  InnerProducts p = inner_from_json(doc, config);
+  if (p.empty() && !doc["pairs"].empty())
+    std::fprintf(stderr, "%s: %s: note: its inner products are of other images (%s, not %s); computing them again\n",
+                 tool.c_str(), path.c_str(), doc.value("images", json()).dump().c_str(), config.dump().c_str());
   return p;
 }
 
@@ -488,6 +500,53 @@ std::vector<std::pair<std::string, std::string>> stopped_outputs(const json& set
     files.emplace_back(f.inner, manifest_text(f.inner, read_manifest(f.cache, "inner"), "inner"));
   files.emplace_back(f.next, manifest_text(f.next, next, "set"));
   return files;
+}
+
+PreviousAnalysis previous_analysis(const json& set_doc) {
+  PreviousAnalysis p;
+  if (!set_doc.contains("refinement")) return p;
+  const json& ref = set_doc["refinement"];
+  if (ref.contains("estimated_relative_error")) {
+    p.estimate = ref["estimated_relative_error"].get<double>();
+    p.plateau_count = ref["plateau_count"].get<int>();
+  }
+  p.exploration = ref.value("exploration", json());
+  return p;
+}
+
+json read_history(const std::string& path, int iteration) {
+  json h = read_manifest(path, "errors");
+  if (h.value("iteration", -1) != iteration - 1 || h.value("error", "") != "loo-fit")
+    throw Error(path, "",
+                "is not the loo-fit analysis of iteration " + std::to_string(iteration - 1) +
+                    " (give the previous iteration's errors.json of this session)");
+  return h;
+}
+
+json inner_products_of(const RefineOptions& opt, int first_id) {
+  const auto [w, h] = exr_size(image_path(opt.images, first_id));
+  return {{"folder", opt.images},
+          {"size", {w, h}},
+          {"roi", {opt.roi.x, opt.roi.y, opt.roi.w, opt.roi.h}},
+          {"box", opt.box}};
+}
+
+json next_set_json(const RefineResult& r, ErrorMeasure measure, bool explore_auto, const json& light) {
+  json next = set_to_json(r.next);
+  next["refinement"] = {{"error", error_measure_name(measure)},
+                        {"total_error", r.total_error},
+                        {"estimated_relative_error", r.estimate},
+                        {"plateau_count", r.plateau_count}};
+  if (!light.is_null()) next["refinement"]["light"] = light;
+  if (explore_auto) next["refinement"]["exploration"] = exploration_to_json(r);
+  if (!r.stop.empty()) next["stopped"] = r.stop;
+  return next;
+}
+
+json refine_stats_json(const RefineResult& r, size_t directions) {
+  return {{"schema", schema_id("refine-stats")},      {"pairs_computed", r.pairs_computed},
+          {"pairs_reused", r.pairs_reused},           {"images_read", r.images_read},
+          {"images_from_cache", r.images_from_cache}, {"directions", directions}};
 }
 
 json exploration_to_json(const RefineResult& r) {

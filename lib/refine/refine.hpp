@@ -19,6 +19,9 @@ using InnerProducts = std::map<std::pair<int, int>, double>;
 json inner_to_json(const InnerProducts& p, const json& image_config);
 // Reads a cache; an empty map if its image configuration (folder, region, box) is not `image_config`.
 InnerProducts inner_from_json(const json& doc, const json& image_config);
+// The previous iteration's inner products from `path` (rf/inner/1) when they are of the same images; when they are
+// not, a note on stderr (every pair is then computed again: minutes, not seconds) and an empty map.
+InnerProducts read_inner_cache(const std::string& path, const json& image_config, const std::string& tool);
 
 // What a direction's error is (step 2 of section 8.2) and how a triangle's follows from its corners' (step 3).
 enum class ErrorMeasure {
@@ -134,6 +137,29 @@ json errors_to_json(const RefineResult& r, const Triangulation& tri, ErrorMeasur
 // explore auto: what the next iteration's refine-next reads from the set's refinement.exploration (the count used,
 // and each insertion: explored or ranked, its triangle's weight)
 json exploration_to_json(const RefineResult& r);
+// What the refine-next that made a set recorded in it ("refinement"): the field's estimated relative error and the
+// plateau count, for the plateau rule (estimate < 0: none, a first set or one an older build made: the count starts
+// again), and explore auto's count and insertions (null: none, a first set or one made without auto).
+struct PreviousAnalysis {
+  double estimate = -1;
+  int plateau_count = 0;
+  json exploration;
+};
+PreviousAnalysis previous_analysis(const json& set_doc);
+// loo-fit's history: the previous iteration's errors.json, checked to be the loo-fit analysis of iteration - 1.
+json read_history(const std::string& path, int iteration);
+// What inner products are computed from (rf/inner/1's "images"): the folder, the images' size (of the first, id
+// first_id), the crop and the filter; a cache of other images is not used.
+json inner_products_of(const RefineOptions& opt, int first_id);
+// The next set as refine-next writes it, but for its producer: r.next with the analysis that chose it
+// ("refinement": the measure, the totals, the plateau count, `light` when not null, explore auto's record) and the
+// reason it stopped, if it did.
+json next_set_json(const RefineResult& r, ErrorMeasure measure, bool explore_auto, const json& light);
+// What the caches saved in a run (rf/refine-stats/1): pairs computed and reused, images read and from the analysis
+// cache. A fact about the run, not the result, so not in errors.json (which is the same whether a run was
+// interrupted or not).
+json refine_stats_json(const RefineResult& r, size_t directions);
+
 // refine-next's files: the set and its triangulation read, the previous inner products (may be missing), and the
 // errors, inner products ("": none) and next set written.
 struct RefineFiles {

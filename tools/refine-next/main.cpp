@@ -40,14 +40,7 @@ int main(int argc, char** argv) {
                   "(1 to m/2) as the previous iteration's explored insertions found more or less than its ranked "
                   "ones (each its leave-one-out error now, times its triangle's weight to the ranking's power)")
       ->capture_default_str()
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            const bool count = !v.empty() && v.size() <= 6 && v.find_first_not_of("0123456789") == std::string::npos &&
-                               std::stoi(v) <= 100000;
-            return v == "auto" || count ? std::string()
-                                        : std::string("is \"" + v + "\"; expected a count from 0 to 100000, or auto");
-          },
-          "COUNT|auto"));
+      ->check(rf::count_or_auto(100000));
   tool.app.add_option("-m", opt.m, "directions added per iteration")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
@@ -131,45 +124,22 @@ int main(int argc, char** argv) {
         throw rf::Error(set_path, "",
                         "is iteration " + std::to_string(set.iteration) +
                             "; --error loo-fit needs --history, the previous iteration's errors.json");
-      opt.history = rf::read_manifest(history_path, "errors");
-      if (opt.history.value("iteration", -1) != set.iteration - 1 || opt.history.value("error", "") != "loo-fit")
-        throw rf::Error(history_path, "",
-                        "is not the loo-fit analysis of iteration " + std::to_string(set.iteration - 1) +
-                            " (give the previous iteration's errors.json of this session)");
+      opt.history = rf::read_history(history_path, set.iteration);
       inputs.push_back(history_path);
     }
     // what the inner products were computed from: a cache of other images (folder, size, crop, filter) is not used
-    const auto [w0, h0] = rf::exr_size(rf::image_path(opt.images, set.ids.at(0)));
-    const rf::json config{{"folder", opt.images},
-                          {"size", {w0, h0}},
-                          {"roi", {opt.roi.x, opt.roi.y, opt.roi.w, opt.roi.h}},
-                          {"box", opt.box}};
+    const rf::json config = rf::inner_products_of(opt, set.ids.at(0));
     rf::InnerProducts cache, inner;
     if (!cache_path.empty() && rf::file_exists(cache_path)) {
-      const rf::json doc = rf::read_manifest(cache_path, "inner");
-      cache = rf::inner_from_json(doc, config);
-      if (cache.empty() && !doc["pairs"].empty())  // said, since every pair is then computed again (minutes, not s)
-        std::fprintf(stderr,
-                     "%s: %s: note: its inner products are of other images (%s, not %s); computing them again\n",
-                     tool.name().c_str(), cache_path.c_str(), doc.value("images", rf::json()).dump().c_str(),
-                     config.dump().c_str());
+      cache = rf::read_inner_cache(cache_path, config, tool.name());
       inputs.push_back(cache_path);
     }
-    // The previous iteration's estimated error, for the plateau rule: recorded in this set by the refine-next that
-    // made it (a set an older build made records none: the count starts again).
-    double prev_estimate = -1;
-    int prev_plateau = 0;
-    if (set_doc.contains("refinement") && set_doc["refinement"].contains("estimated_relative_error")) {
-      prev_estimate = set_doc["refinement"]["estimated_relative_error"].get<double>();
-      prev_plateau = set_doc["refinement"]["plateau_count"].get<int>();
-    }
-    // explore auto: the previous iteration's count and insertions, recorded in this set by the refine-next that made
-    // it (none in a first set, or one made without auto: the count starts at m / 4)
-    if (opt.explore_auto && set_doc.contains("refinement"))
-      opt.exploration = set_doc["refinement"].value("exploration", rf::json());
+    // the previous iteration's estimate and plateau count (the plateau rule) and explore auto's record, in this set
+    const rf::PreviousAnalysis prev = rf::previous_analysis(set_doc);
+    if (opt.explore_auto) opt.exploration = prev.exploration;
     set_doc = rf::json();  // read: the documents written below reuse its memory
-    const rf::RefineResult r =
-        rf::with_file(set_path, [&] { return rf::refine(set, tri, opt, cache, inner, prev_estimate, prev_plateau); });
+    const rf::RefineResult r = rf::with_file(
+        set_path, [&] { return rf::refine(set, tri, opt, cache, inner, prev.estimate, prev.plateau_count); });
     rf::json errors = rf::errors_to_json(r, tri, opt.measure, opt.explore_auto);
     errors["set"] = set_path, errors["triangulation"] = tri_path, errors["iteration"] = set.iteration;
     errors["producer"] = rf::producer(tool.name(), tool.args(), inputs);
@@ -179,26 +149,14 @@ int main(int argc, char** argv) {
     errors = rf::json();  // its text is all that is left to write: the next documents reuse its memory
     if (!inner_out.empty())
       files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::inner_to_json(inner, config), "inner"));
-    rf::json next = rf::set_to_json(r.next);
-    next["refinement"] = {{"error", rf::error_measure_name(opt.measure)},
-                          {"total_error", r.total_error},
-                          {"estimated_relative_error", r.estimate},
-                          {"plateau_count", r.plateau_count}};
-    if (!light_path.empty())
-      next["refinement"]["light"] = {
-          {"file", light_path}, {"projection", light_proj}, {"rotate_rad", light_rotate_deg * M_PI / 180}};
-    if (opt.explore_auto) next["refinement"]["exploration"] = rf::exploration_to_json(r);
-    if (!r.stop.empty()) next["stopped"] = r.stop;
+    const rf::json light =
+        light_path.empty()
+            ? rf::json()
+            : rf::json{{"file", light_path}, {"projection", light_proj}, {"rotate_rad", light_rotate_deg * M_PI / 180}};
+    rf::json next = rf::next_set_json(r, opt.measure, opt.explore_auto, light);
     next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     files.emplace_back(out, rf::manifest_text(out, next, "set"));
     rf::write_all(files);
-    // what the caches saved this run: a fact about the run, not the result, so not in errors.json (which must be
-    // the same whether the run was interrupted or not)
-    if (!stats_path.empty()) {
-      rf::json st{{"schema", rf::schema_id("refine-stats")},  {"pairs_computed", r.pairs_computed},
-                  {"pairs_reused", r.pairs_reused},           {"images_read", r.images_read},
-                  {"images_from_cache", r.images_from_cache}, {"directions", set.ids.size()}};
-      rf::write_manifest(stats_path, st, "refine-stats");
-    }
+    if (!stats_path.empty()) rf::write_manifest(stats_path, rf::refine_stats_json(r, set.ids.size()), "refine-stats");
   });
 }
