@@ -37,9 +37,15 @@ LIGHT_AWARE ?= 0
 # option existed names none, and goes on without it).
 comma := ,
 quote := "
-recorded_explore = $(patsubst EXPLORE=%,%,$(filter EXPLORE=%,$(subst },,$(subst $(comma), ,$(subst $(quote),,$(subst $(quote)EXPLORE$(quote):$(quote),EXPLORE=,$(subst $(quote): $(quote),$(quote):$(quote),$(file <$(1)))))))))
-EXPLORE ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(if $(wildcard $(SESSION)/session.json),$(or $(call recorded_explore,$(SESSION)/session.json),0),auto))
-refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(abspath $(MAP)) --light-rotate-deg $(ROTATE_DEG))
+# recorded(name): the value session.json records for a setting ("" when the session or the setting is not there)
+recorded = $(if $(wildcard $(SESSION)/session.json),$(patsubst $(1)=%,%,$(filter $(1)=%,$(subst },,$(subst $(comma), ,$(subst $(quote),,$(subst $(quote)$(1)$(quote):$(quote),$(1)=,$(subst $(quote): $(quote),$(quote):$(quote),$(file <$(SESSION)/session.json)))))))))
+EXPLORE ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(if $(wildcard $(SESSION)/session.json),$(or $(call recorded,EXPLORE),0),auto))
+# The light a LIGHT_AWARE=1 session refines for: MAP turned by ROTATE_DEG when it starts, then the one session.json
+# records, so that the session goes on refining for it while MAP and ROTATE_DEG relight it elsewhere (refining the
+# rest of a session for another light is refused, as any other change of a setting); "" without LIGHT_AWARE.
+REFINE_MAP ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_MAP),$(abspath $(MAP))))
+REFINE_ROTATE_DEG ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_ROTATE_DEG),$(ROTATE_DEG)))
+refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(REFINE_MAP) --light-rotate-deg $(REFINE_ROTATE_DEG))
 # ERROR_MEASURE=loo-fit: each iteration after the first reads the previous one's errors.json (the model's rows)
 refine_history = $(if $(filter loo-fit,$(ERROR_MEASURE)),$(if $(filter -01,$(1)),,$(2)iter/$(1)/errors.json))
 # Iteration numbers and their three-digit names from two shells for the whole session, not one per iteration (a
@@ -61,7 +67,7 @@ FINAL_SET := $(SESSION)/iter/$(LAST)/set.json
 FINAL_TRI := $(SESSION)/iter/$(LAST)/tri.json
 FINAL_CAPTURE := $(SESSION)/iter/$(LAST)/capture.json
 PIPELINE := adaptive
-SESSION_VARS := N0 M EXPLORE ERROR_MEASURE LIGHT_AWARE MIN_RADIUS_DEG RING TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA FISHEYE_EXPOSURES_MS LENS_RADIUS EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
+SESSION_VARS := N0 M EXPLORE ERROR_MEASURE LIGHT_AWARE REFINE_MAP REFINE_ROTATE_DEG MIN_RADIUS_DEG RING TOLERANCE BUDGET PLATEAU PATIENCE SEED SCENE KERNEL CAMERA RIG_CAMERA FISHEYE_CAMERA FISHEYE_EXPOSURES_MS LENS_RADIUS EXPOSURES_MS MIN_EXPOSURE_MS CAL_N DMX CAL_STEP_DEG CAL_SIZE WIDTH HEIGHT BOX SCHEME \
   REF_N REF_SEED REF_FRACTION
 FIRST_SET = $(SESSION)/iter/000/set.json
 FIELD_TRI = $(FINAL_TRI)
