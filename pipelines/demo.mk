@@ -39,11 +39,12 @@ summary:
 	@$(MAKE) --no-print-directory -s -f $(RF_ROOT)/pipelines/report.mk SESSION=$(SESSION)
 	@echo "relative SSE: in point light against the reference images; relit, against the reference relit in the same map"
 	@printf "%-12s %7s %12s %12s %12s %12s\n" method images "point light" city studio sunset
-	@for m in adaptive light-aware fixed; do \
+	@rel() { v=$$(jq .relative_sse "$$1"); if [ "$$v" = null ]; then printf " %12s" undefined; else printf " %12.5f" "$$v"; fi; }; \
+	for m in adaptive light-aware fixed; do \
 	  e=$(SESSION)/$$m/eval/ref.json; \
 	  n=$$(jq -r '.triangulation' $$e | sed 's|tri.json|set.json|'); \
-	  printf "%-12s %7d %12.5f %12.5f %12.5f %12.5f\n" $$m "$$(jq '.directions | length' $(SESSION)/$$m/$$n)" "$$(jq .relative_sse $$e)" \
-	    $$(for l in city studio sunset; do jq .relative_sse $(SESSION)/$$m/report/compare/field-$$l.json; done); \
+	  printf "%-12s %7d" $$m "$$(jq '.directions | length' $(SESSION)/$$m/$$n)"; rel $$e; \
+	  for l in city studio sunset; do rel $(SESSION)/$$m/report/compare/field-$$l.json; done; echo; \
 	done
 	@echo "(light-aware: the adaptive session refined for studio.exr, LIGHT_AWARE=1)"
 	@echo "files: $(SESSION)/report/index.html (the plots, timings and renders in three maps: open it in a browser),"
