@@ -7,15 +7,15 @@ set output out
 set title "total squared error against the dense reference"
 set xlabel "images"
 set ylabel "total SSE"
+curve(i) = sprintf("%s/%s-curve.dat", dir, word(names, i))
 # a log scale needs an error above 0 somewhere: a scene that is black everywhere (the virtual rig's empty scene) has none
 files = ""
-do for [i = 1:words(names)] { files = files . " " . sprintf("%s/%s-curve.dat", dir, word(names, i)) }
+do for [i = 1:words(names)] { files = files . " " . curve(i) }
 if (system("awk '$2 > 0 { n++ } END { print n + 0 }'" . files) + 0 > 0) { set logscale y } else { set yrange [0:1] }
 set grid
 set key top right
 set datafile missing "?"
 # the runs with an estimate (a fixed run has "?", a two-level field no fourth column), by their place in names
-curve(i) = sprintf("%s/%s-curve.dat", dir, word(names, i))
 estimated = ""
 do for [i = 1:words(names)] {
   if (system(sprintf("awk 'NF >= 4 && $4 != \"?\" { n++ } END { print n + 0 }' %s", curve(i))) + 0 > 0) { estimated = estimated . " " . i }
