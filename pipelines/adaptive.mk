@@ -40,12 +40,16 @@ quote := "
 # recorded(name): the value session.json records for a setting ("" when the session or the setting is not there)
 recorded = $(if $(wildcard $(SESSION)/session.json),$(patsubst $(1)=%,%,$(filter $(1)=%,$(subst },,$(subst $(comma), ,$(subst $(quote),,$(subst $(quote)$(1)$(quote):$(quote),$(1)=,$(subst $(quote): $(quote),$(quote):$(quote),$(file <$(SESSION)/session.json)))))))))
 EXPLORE ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(if $(wildcard $(SESSION)/session.json),$(or $(call recorded,EXPLORE),0),auto))
-# The light a LIGHT_AWARE=1 session refines for: MAP turned by ROTATE_DEG when it starts, then the one session.json
-# records, so that the session goes on refining for it while MAP and ROTATE_DEG relight it elsewhere (refining the
-# rest of a session for another light is refused, as any other change of a setting); "" without LIGHT_AWARE.
-REFINE_MAP ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_MAP),$(abspath $(MAP))))
+# The light a LIGHT_AWARE=1 session refines for: MAP (its copy in the session, maps/LIGHT.exr) turned by ROTATE_DEG
+# when it starts, then the one session.json records, so that the session goes on refining for it while MAP and
+# ROTATE_DEG relight it elsewhere (refining the rest of a session for another light is refused, as any other change
+# of a setting); "" without LIGHT_AWARE.
+REFINE_MAP ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_MAP),maps/$(LIGHT).exr))
 REFINE_ROTATE_DEG ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_ROTATE_DEG),$(ROTATE_DEG)))
 refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(REFINE_MAP) --light-rotate-deg $(REFINE_ROTATE_DEG))
+# the refinement's map must be there (copied in by the run that started the session); order-only, so that a newer
+# source map does not redo the iterations
+refine_light_file = $(if $(filter 1,$(LIGHT_AWARE)),| $(if $(filter /%,$(REFINE_MAP)),$(REFINE_MAP),$(SESSION)/$(REFINE_MAP)))
 # ERROR_MEASURE=loo-fit: each iteration after the first reads the previous one's errors.json (the model's rows)
 refine_history = $(if $(filter loo-fit,$(ERROR_MEASURE)),$(if $(filter -01,$(1)),,$(2)iter/$(1)/errors.json))
 # Iteration numbers and their three-digit names from two shells for the whole session, not one per iteration (a
@@ -93,7 +97,7 @@ $(SESSION)/iter/$(2)/capture.json: $(SESSION)/iter/$(2)/set.json $(CAPTURE_NEEDS
 $(SESSION)/iter/$(2)/tri.json: $(SESSION)/iter/$(2)/set.json
 	$$(step) $(BIN)/triangulate iter/$(2)/set.json -o iter/$(2)/tri.json
 
-$(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json $(POOL) $(call refine_history,$(3),$(SESSION)/)
+$(SESSION)/iter/$(4)/set.json $(SESSION)/iter/$(2)/errors.json $(SESSION)/iter/$(2)/inner.json &: $(SESSION)/iter/$(2)/tri.json $(SESSION)/iter/$(2)/capture.json $(POOL) $(call refine_history,$(3),$(SESSION)/) $(refine_light_file)
 	@mkdir -p $(SESSION)/iter/$(4) $(SESSION)/cache/stats
 	$(RF_ROOT)/pipelines/step $(SESSION) iter/$(4)/set.json $(1) $(ITERATIONS) -- $(BIN)/refine-next iter/$(2)/set.json --tri iter/$(2)/tri.json --images images \
 	  -m $(M) --explore $(EXPLORE) --error $(ERROR_MEASURE) $(refine_light) $(POOL_FLAG) --scheme $(REFINE_SCHEME) --analysis-cache cache/analysis --min-radius-deg $(MIN_RADIUS_DEG) --tolerance $(TOLERANCE) --budget $(BUDGET) --plateau $(PLATEAU) \

@@ -135,14 +135,17 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   jq -e '[.directions[] | select(.iteration > 0) | .phi_rad * 57.29577951308232] | length == 16 and
     all(. as $p | [0, 360, -360] | any(($p + .) >= -20 and ($p + .) <= 110))' l/iter/002/set.json
   # the session records the light it refines for; extended and relit in another map, it goes on refining for its own
-  jq -e --arg q "$PWD/quarter.exr" '.parameters.REFINE_MAP == $q and .parameters.REFINE_ROTATE_DEG == "0"' l/session.json
+  # (its copy in the session: a manifest's path stays inside the session folder)
+  jq -e '.parameters.REFINE_MAP == "maps/quarter.exr" and .parameters.REFINE_ROTATE_DEG == "0"' l/session.json
+  jq -e '.refinement.light.file == "maps/quarter.exr"' l/iter/002/set.json
+  cmp quarter.exr l/maps/quarter.exr
   adaptive SESSION=l N0=48 ITERATIONS=3 M=8 TOLERANCE=0 MAP="$ROOT/tests/data/envmaps/city.exr" LIGHT_AWARE=1 >/dev/null 2>&1
   jq -e '.refinement.light.file | endswith("quarter.exr")' l/iter/003/set.json
   [ -s l/renders/city.exr ]
   # refining the rest for another light is a change of setting: refused, naming it, and nothing made
   run --separate-stderr adaptive SESSION=l N0=48 ITERATIONS=4 M=8 TOLERANCE=0 LIGHT_AWARE=1 REFINE_MAP="$ROOT/tests/data/envmaps/city.exr"
   [ "$status" -ne 0 ]
-  [[ "$stderr" == *"l/session.json: the session was started with REFINE_MAP=$PWD/quarter.exr (now $ROOT/tests/data/envmaps/city.exr); use another SESSION or the same settings"* ]]
+  [[ "$stderr" == *"l/session.json: the session was started with REFINE_MAP=maps/quarter.exr (now $ROOT/tests/data/envmaps/city.exr); use another SESSION or the same settings"* ]]
   [ ! -e l/iter/004 ]
 }
 
