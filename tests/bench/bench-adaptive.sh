@@ -42,7 +42,6 @@ mkdir -p "${CSV%/*}"
 ring_count() {  # RING M -> the count of the start's horizon ring (0: none)
   if [ "$1" = 0 ]; then echo 0; else "$B/fixed-pattern" -n 2 --horizon-ring "$1" --ring-multiple "$2" | jq .pattern.horizon_ring.count; fi
 }
-median() { sort -g | awk '{ a[NR] = $1 } END { print NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 session_timed() {  # "METHOD N" CMD...: CMD run, its "METHOD N wall user sys" (s, children included) added to times.txt
   local TIMEFORMAT="$1 %3R %3U %3S"
   shift

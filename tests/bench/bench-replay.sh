@@ -104,7 +104,6 @@ col() {  # method n column -> "mean [min, max]"
     END { printf "%.4g [%.3g, %.3g]", s / k, lo, hi }' "$CSV"
 }
 mean() { awk -F, -v m="$1" -v n="$2" -v c="$3" '$1 == m && $3 == n { s += $c; k++ } END { printf "%.6g", s / k }' "$CSV"; }
-med() { sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
 echo
 echo "bench-replay: $SCENE, $RES x $RES, a source of $SOURCE_N rendered directions, $(jq '.directions | length' "$A/ref/set.json") held out as the reference, the rest the pool; seeds $SEEDS"
 printf "%-6s | %-28s %-28s %6s | %-26s %-26s %6s | %-12s %-12s | %s\n" n "point: fixed" "point: adaptive" "ad/fx" \
@@ -114,11 +113,11 @@ for n in $NS; do
   er=$(awk -v a="$(mean adaptive "$n" 5)" -v f="$(mean fixed "$n" 5)" 'BEGIN { printf "%.2f", a / f }')
   printf "%-6s | %-28s %-28s %6s | %-26s %-26s %6s | %-12s %-12s | fixed %.1f s wall %.1f s CPU\n" "$n" \
     "$(col fixed "$n" 4)" "$(col adaptive "$n" 4)" "$pr" "$(col fixed "$n" 5)" "$(col adaptive "$n" 5)" "$er" \
-    "$(mean fixed "$n" 6)" "$(mean adaptive "$n" 6)" "$(awk -F, -v n="$n" '$1 == "fixed" && $3 == n { print $8 }' "$CSV" | med)" \
-    "$(awk -F, -v n="$n" '$1 == "fixed" && $3 == n { print $9 }' "$CSV" | med)"
+    "$(mean fixed "$n" 6)" "$(mean adaptive "$n" 6)" "$(awk -F, -v n="$n" '$1 == "fixed" && $3 == n { print $8 }' "$CSV" | median)" \
+    "$(awk -F, -v n="$n" '$1 == "fixed" && $3 == n { print $9 }' "$CSV" | median)"
 done
 echo "at request: the point-light error of the same images placed at the directions asked for (fixed, adaptive)"
-echo "adaptive sessions to $max_n images (median of $(wc -w <<<"$SEEDS")): $(awk -F, '$1 == "adaptive" && $3 == '"$max_n"' { print $8 }' "$CSV" | med) s wall, $(awk -F, '$1 == "adaptive" && $3 == '"$max_n"' { print $9 }' "$CSV" | med) s CPU, peak $(awk -F, '$1 == "adaptive" { print $10 }' "$CSV" | sort -n | tail -1) MB"
+echo "adaptive sessions to $max_n images (median of $(wc -w <<<"$SEEDS")): $(awk -F, '$1 == "adaptive" && $3 == '"$max_n"' { print $8 }' "$CSV" | median) s wall, $(awk -F, '$1 == "adaptive" && $3 == '"$max_n"' { print $9 }' "$CSV" | median) s CPU, peak $(awk -F, '$1 == "adaptive" { print $10 }' "$CSV" | sort -n | tail -1) MB"
 echo "held-out reference against the last field: closest pair of directions $(awk '{ if (NR == 1 || $1 < lo) lo = $1; s += $2 } END { printf "%.3f deg, images shared: %d", lo, s }' "$W/closest.txt")"
 echo "anchor (issue 15's prototype, a circuit board, 2000 source / 1000 reference): adaptive 128 at request 0.0232, where lit 0.0089; fixed 1024 0.0092"
 echo "CSV: $CSV"

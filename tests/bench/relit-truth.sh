@@ -3,7 +3,7 @@
 # environment-light reference a field is compared with. Made once (DIR/done). Needs ROOT, B, W, ENVMAPS, MAPS, ROTS.
 # evaluate SCENE TRI IMAGES: a field's errors against W/ref-SCENE-RES (its references and that truth; needs RES, ENV_KEY),
 # then each map's geometric mean over its rotations, in the order of MAPS;
-# stats: mean, min and max of the values on stdin.
+# stats: mean, min and max of the values on stdin; median: their median.
 # pattern N SEED OUT: fixed-pattern -n N --seed SEED -o OUT, optimised once per build tree (build/bench/patterns, shared
 # by every BENCH_WORK) and per version of the code that makes a pattern (a checksum of its sources and the compiler,
 # not of the binary, whose version string changes with every commit): the charges take more than half an hour of CPU
@@ -58,6 +58,7 @@ evaluate() {  # scene tri images -> "point env_geo env_mean median" and the geom
     "$(awk '{ for (i = 1; i < NF; i += 2) { if (!($i in l)) o[++k] = $i; l[$i] += log($(i + 1)); c[$i]++ } }
       END { for (j = 1; j <= k; j++) printf "%s%.6g", (j > 1 ? " " : ""), exp(l[o[j]] / c[o[j]]) }' <<<"$es")"
 }
+median() { sort -g | awk '{ a[NR] = $1 } END { print NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }  # of the values on stdin
 stats() {  # values on stdin -> "mean min max"
   awk '{ s += $1; if (NR == 1 || $1 < lo) lo = $1; if (NR == 1 || $1 > hi) hi = $1 } END { printf "%.4g %.4g %.4g", s / NR, lo, hi }'
 }
