@@ -27,7 +27,9 @@ PATIENCE ?= 5
 # how refine-next ranks the triangles: loo-area2 | loo-fit (fitted to what the session's insertions found) | loo-area | loo (leave-one-out) | projection (Eq. 7)
 ERROR_MEASURE ?= loo-area2
 # LIGHT_AWARE=1: refine for the target light (MAP turned by ROTATE_DEG): loo-area2 with the light's energy over each
-# triangle in place of its solid angle (refine-next --light)
+# triangle in place of its solid angle (refine-next --light). REFINE_MAPS: the maps to refine for when there are
+# several (default MAP), copied into the session, each turned by each of REFINE_ROTATE_DEG (default ROTATE_DEG):
+#   LIGHT_AWARE=1 REFINE_MAPS="a.exr b.exr" REFINE_ROTATE_DEG="0 90 180 270"   eight lights, each counting alike
 LIGHT_AWARE ?= 0
 # EXPLORE: of the M, this many go first to the largest triangles, whatever their error (refine-next --explore):
 # leave-one-out is measured at the corners and cannot see what lies inside a large triangle. auto (the default): M/4
@@ -35,21 +37,22 @@ LIGHT_AWARE ?= 0
 # more or less than its ranked ones; measured by bench-adaptive (docs/results.md). Light-aware sessions were measured
 # without it. A session goes on with the EXPLORE it began with (read from its session.json; one started before the
 # option existed names none, and goes on without it).
-comma := ,
-quote := "
-# recorded(name): the value session.json records for a setting ("" when the session or the setting is not there)
-recorded = $(if $(wildcard $(SESSION)/session.json),$(patsubst $(1)=%,%,$(filter $(1)=%,$(subst },,$(subst $(comma), ,$(subst $(quote),,$(subst $(quote)$(1)$(quote):$(quote),$(1)=,$(subst $(quote): $(quote),$(quote):$(quote),$(file <$(SESSION)/session.json)))))))))
+# recorded(name): the value session.json records for a setting ("" when the session or the setting is not there);
+# session.json is read once, each space inside a value kept as %20 while Make splits the words
+session_recorded := $(if $(wildcard $(SESSION)/session.json),$(shell jq -r '.parameters | to_entries[] | "\(.key)=\(.value | gsub(" "; "%20"))"' $(SESSION)/session.json))
+recorded = $(subst %20, ,$(patsubst $(1)=%,%,$(filter $(1)=%,$(session_recorded))))
 EXPLORE ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(if $(wildcard $(SESSION)/session.json),$(or $(call recorded,EXPLORE),0),auto))
-# The light a LIGHT_AWARE=1 session refines for: MAP (its copy in the session, maps/LIGHT.exr) turned by ROTATE_DEG
-# when it starts, then the one session.json records, so that the session goes on refining for it while MAP and
-# ROTATE_DEG relight it elsewhere (refining the rest of a session for another light is refused, as any other change
-# of a setting); "" without LIGHT_AWARE.
-REFINE_MAP ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_MAP),maps/$(LIGHT).exr))
+# The lights a LIGHT_AWARE=1 session refines for: REFINE_MAPS (their copies in the session, maps/NAME.exr) turned by
+# REFINE_ROTATE_DEG when it starts, then the ones session.json records, so that the session goes on refining for them
+# while MAP and ROTATE_DEG relight it elsewhere (refining the rest of a session for other lights is refused, as any
+# other change of a setting); "" without LIGHT_AWARE. A REFINE_MAP given as an absolute path is used as given.
+REFINE_MAPS ?= $(MAP)
+REFINE_MAP ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_MAP),$(foreach m,$(REFINE_MAPS),maps/$(basename $(notdir $(m))).exr)))
 REFINE_ROTATE_DEG ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_ROTATE_DEG),$(ROTATE_DEG)))
 refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(REFINE_MAP) --light-rotate-deg $(REFINE_ROTATE_DEG))
-# the refinement's map must be there (copied in by the run that started the session); order-only, so that a newer
+# the refinement's maps must be there (copied in by the run that started the session); order-only, so that a newer
 # source map does not redo the iterations
-refine_light_file = $(if $(filter 1,$(LIGHT_AWARE)),| $(if $(filter /%,$(REFINE_MAP)),$(REFINE_MAP),$(SESSION)/$(REFINE_MAP)))
+refine_light_file = $(if $(filter 1,$(LIGHT_AWARE)),| $(foreach m,$(REFINE_MAP),$(if $(filter /%,$(m)),$(m),$(SESSION)/$(m))))
 # ERROR_MEASURE=loo-fit: each iteration after the first reads the previous one's errors.json (the model's rows)
 refine_history = $(if $(filter loo-fit,$(ERROR_MEASURE)),$(if $(filter -01,$(1)),,$(2)iter/$(1)/errors.json))
 # Iteration numbers and their three-digit names from two shells for the whole session, not one per iteration (a
@@ -78,6 +81,19 @@ FIELD_TRI = $(FINAL_TRI)
 FIELD_CAPTURE = $(FINAL_CAPTURE)
 ANALYSIS_ENTRIES = --analysis-cache cache/analysis --box $(BOX)
 include $(dir $(lastword $(MAKEFILE_LIST)))common.mk
+
+ifneq ($(words $(REFINE_MAP)),$(words $(sort $(REFINE_MAP))))
+$(error REFINE_MAPS: two maps have the same name ($(REFINE_MAP)); the session keeps its maps by name: rename one)
+endif
+# REFINE_MAPS other than MAP are copied in as MAP is (common.mk), each under its own name
+define refine_map_copy
+$(SESSION)/maps/$(basename $(notdir $(1))).exr: $(1)
+	@mkdir -p $$(@D)
+	cp $$< $$@.tmp.$$$$$$$$ && mv $$@.tmp.$$$$$$$$ $$@
+endef
+$(foreach m,$(filter-out $(MAP),$(REFINE_MAPS)),$(if $(filter $(LIGHT),$(basename $(notdir $(m)))),\
+  $(error REFINE_MAPS: $(m) has the name of MAP ($(MAP)); the session keeps its maps by name: rename one),\
+  $(eval $(call refine_map_copy,$(m)))))
 
 # every iteration's side outputs are part of the session
 SIDE_OUTPUTS := $(foreach j,$(wordlist 1,$(ITERATIONS),$(CUR)),$(SESSION)/iter/$(j)/errors.json $(SESSION)/iter/$(j)/inner.json)

@@ -149,6 +149,35 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   [ ! -e l/iter/004 ]
 }
 
+@test "adaptive.mk LIGHT_AWARE=1 REFINE_MAPS: several maps, each at each angle, copied in and recorded" {
+  # lit in columns 16-31 of 64: phi 0 to 90 degrees; turned by 180 degrees: phi 180 to 270
+  make-test-exr quarter.exr 64 32 columns 16 32
+  make-test-exr other.exr 64 32 columns 16 32
+  adaptive SESSION=m N0=48 ITERATIONS=2 M=8 TOLERANCE=0 LIGHT_AWARE=1 MAP="$ROOT/tests/data/envmaps/city.exr" \
+    REFINE_MAPS="$PWD/quarter.exr $PWD/other.exr" REFINE_ROTATE_DEG="0 180" >/dev/null 2>&1
+  jq -e '.parameters.REFINE_MAP == "maps/quarter.exr maps/other.exr" and .parameters.REFINE_ROTATE_DEG == "0 180"' m/session.json
+  cmp quarter.exr m/maps/quarter.exr && cmp other.exr m/maps/other.exr
+  jq -e '[.refinement.light[] | [.file, .rotate_rad]] == [["maps/quarter.exr", 0], ["maps/quarter.exr", 3.141592653589793],
+    ["maps/other.exr", 0], ["maps/other.exr", 3.141592653589793]]' m/iter/002/set.json
+  # the 16 insertions within 20 degrees of one of the two lit sectors, and both sectors refined
+  jq -e '[.directions[] | select(.iteration > 0) | .phi_rad * 57.29577951308232 | (. + 360) % 360]
+    | length == 16 and all(. <= 110 or . >= 160 and . <= 290 or . >= 340)
+    and any(. <= 110) and any(. >= 160 and . <= 290)' m/iter/002/set.json
+  # resumed without REFINE_MAPS, it goes on refining for the lights it recorded
+  adaptive SESSION=m N0=48 ITERATIONS=3 M=8 TOLERANCE=0 LIGHT_AWARE=1 MAP="$ROOT/tests/data/envmaps/city.exr" >/dev/null 2>&1
+  jq -e '.refinement.light | length == 4' m/iter/003/set.json
+  run --separate-stderr adaptive SESSION=m N0=48 ITERATIONS=4 M=8 TOLERANCE=0 LIGHT_AWARE=1 MAP="$ROOT/tests/data/envmaps/city.exr" REFINE_ROTATE_DEG=0
+  [ "$status" -ne 0 ]
+  [[ "$stderr" == *"m/session.json: the session was started with REFINE_ROTATE_DEG=0 180 (now 0)"* ]]
+  [ ! -e m/iter/004 ]
+  # two maps of one name are refused before anything is made
+  mkdir sub && cp quarter.exr sub/
+  run --separate-stderr adaptive SESSION=n N0=48 ITERATIONS=1 LIGHT_AWARE=1 REFINE_MAPS="$PWD/quarter.exr $PWD/sub/quarter.exr"
+  [ "$status" -ne 0 ]
+  [[ "$stderr" == *"REFINE_MAPS: two maps have the same name"* ]]
+  [ ! -e n ]
+}
+
 @test "adaptive.mk EXPLORE: auto by default (M/4 first, then moved by what was found); none refining for a light; a session goes on as it began" {
   adaptive SESSION=x N0=48 ITERATIONS=3 M=8 TOLERANCE=0 >/dev/null 2>&1
   jq -e '.parameters.EXPLORE == "auto"' x/session.json

@@ -109,6 +109,35 @@ setup() {
   [ ! -e x.json ] && [ ! -e ex.json ]
 }
 
+@test "refine-next --light with several lights: each light counts relative to its own estimated relit error" {
+  make-test-exr quarter.exr 64 32 columns 16 32
+  make-test-exr bright.exr 64 32 const 1000 1000 1000
+  refine-next set.json --tri tri.json -m 8 --light quarter.exr -o l0.json --errors e0.json
+  refine-next set.json --tri tri.json -m 8 --light quarter.exr --light-rotate-deg 180 -o l1.json --errors e1.json
+  refine-next set.json --tri tri.json -m 8 --light bright.exr -o lb.json --errors eb.json
+  # one light: a triangle's weight is L_t / sqrt(E), E = sum_t e_t L_t^2, so its triangles' errors sum to 1 whatever
+  # the light's brightness
+  for e in e0 e1 eb; do jq -e '([.triangles[].error] | add - 1 | fabs) < 1e-9' $e.json; done
+  # each map at each angle: the lights' terms add, triangle by triangle
+  refine-next set.json --tri tri.json -m 8 --light quarter.exr --light-rotate-deg 0 180 -o l2.json --errors e2.json
+  jq -e '.refinement.light | length == 2 and .[0].file == "quarter.exr" and .[0].rotate_rad == 0
+    and (.[1].rotate_rad - 3.141592653589793 | fabs) < 1e-12' l2.json
+  jq -n -e --slurpfile a e0.json --slurpfile b e1.json --slurpfile c e2.json '
+    def by_ids($e): $e.triangles | map({(.ids | map(tostring) | join(",")): .error}) | add;
+    by_ids($a[0]) as $x | by_ids($b[0]) as $y
+    | all($c[0].triangles[]; (.error - ($x[.ids | map(tostring) | join(",")] + $y[.ids | map(tostring) | join(",")]) | fabs) <= 1e-12)'
+  # so a light a thousand times brighter does not take every insertion from a dim one: the bright light alone puts
+  # none in the dim one's sector (phi 0 to 90 degrees, 20 either side; so the check can fail), both together at least 3
+  refine-next set.json --tri tri.json -m 8 --light quarter.exr bright.exr -o l3.json --errors e3.json
+  jq -e '.refinement.light | length == 2' l3.json
+  in_sector() { jq '[.inserted[].phi_rad * 57.29577951308232 | select(. >= -20 and . <= 110 or . >= 340)] | length' "$1"; }
+  [ "$(in_sector eb.json)" -eq 0 ] && [ "$(in_sector e3.json)" -ge 3 ]
+  run --separate-stderr refine-next set.json --tri tri.json --light quarter.exr missing.exr -o x.json --errors ex.json
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *"missing.exr"* ]]
+  [ ! -e x.json ] && [ ! -e ex.json ]
+}
+
 @test "refine-next: a second iteration reuses the inner products and gives the same bytes as without them" {
   refine-next set.json --tri tri.json -m 8 -o s1.json --errors e0.json --inner i0.json
   rig-render --scene bottle --set s1.json --out-dir images --width 24 --height 24

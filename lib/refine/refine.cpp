@@ -176,8 +176,10 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
       throw Error("", "triangulation",
                   "is not the triangulation of this set (direction " + std::to_string(set.ids[i]) +
                       " differs; run triangulate again)");
-  if (!opt.light.empty() && (opt.measure != ErrorMeasure::loo_area2 || opt.light.size() != tri.tris.size()))
-    throw Error("", "light", "a target light needs --error loo-area2 and one energy per triangle");
+  if (!opt.lights.empty() && opt.measure != ErrorMeasure::loo_area2)
+    throw Error("", "light", "a target light needs --error loo-area2");
+  for (const auto& l : opt.lights)
+    if (l.size() != tri.tris.size()) throw Error("", "light", "a target light needs one energy per triangle");
   RefineResult r;
   r.next = set;
   r.next.iteration = set.iteration + 1;
@@ -258,16 +260,28 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
   // tiny absolute errors count as done.
   const double mean_norm2 = n > 0 ? r.total_norm2 / n : 0;
   // and the field's estimated relative error: each direction weighted by a third of its triangles' solid angle (with
-  // a target light, by the square of a third of the light's energy over them: what the light-aware ranking weighs)
-  std::vector<double> share(n, 0.0), weights(nt);
+  // target lights, by the square of a third of their weights: what the light-aware ranking weighs)
+  std::vector<double> share(n, 0.0), weights(nt), corner_error(nt, 0.0);
+  for (int t = 0; t < nt; ++t)
+    for (int v : tri.tris[t]) corner_error[t] += r.error[v];
+  if (opt.lights.empty()) {
+    for (int t = 0; t < nt; ++t)
+      weights[t] = solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
+  } else {  // each light relative to its estimated relit error (RefineOptions::lights)
+    std::vector<double> w2(nt, 0.0);
+    for (const auto& L : opt.lights) {
+      double relit = 0;
+      for (int t = 0; t < nt; ++t) relit += corner_error[t] * L[t] * L[t];
+      if (relit > 0)
+        for (int t = 0; t < nt; ++t) w2[t] += L[t] * L[t] / relit;
+    }
+    for (int t = 0; t < nt; ++t) weights[t] = std::sqrt(w2[t]);
+  }
   std::vector<std::array<double, 3>> features(fit ? nt : 0);  // loo-fit: corner error sum, solid angle, corner energy
   for (int t = 0; t < nt; ++t) {
-    double e = 0, s = 0;
-    for (int v : tri.tris[t]) e += r.error[v], s += r.norm2[v];
-    const double weight =
-        !opt.light.empty() ? opt.light[t]
-                           : solid_angle(tri.dirs[tri.tris[t][0]], tri.dirs[tri.tris[t][1]], tri.dirs[tri.tris[t][2]]);
-    weights[t] = weight;
+    const double e = corner_error[t], weight = weights[t];
+    double s = 0;
+    for (int v : tri.tris[t]) s += r.norm2[v];
     if (fit) features[t] = {e, weight, s};
     if (loo) s = 3 * mean_norm2;
     r.tri_relative[t] = s > 0 ? e / s : 0;
@@ -294,7 +308,7 @@ RefineResult refine(const DirectionSet& set, const Triangulation& tri, const Ref
     if (r.fit)
       for (int t = 0; t < nt; ++t) r.tri_error[t] = model_error(*r.fit, features[t][0], features[t][1], features[t][2]);
   }
-  const int share_power = opt.light.empty() ? 1 : 2;
+  const int share_power = opt.lights.empty() ? 1 : 2;
   double weighted_error = 0, weighted_norm2 = 0;
   for (int i = 0; i < n; ++i) {
     const double w = std::pow(share[i], share_power);

@@ -37,9 +37,13 @@ std::string error_measure_name(ErrorMeasure m);
 struct RefineOptions {
   ErrorMeasure measure = ErrorMeasure::loo_area2;
   Scheme scheme = Scheme::solid_angle;  // the interpolation whose prediction leave-one-out measures
-  // The target light's energy over each triangle (light_per_triangle), when the user knows it: with loo-area2, the
-  // light's energy replaces the solid angle (a constant light of 1 gives loo-area2 itself). Empty: none.
-  std::vector<double> light;
+  // The target lights' energy over each triangle (light_per_triangle, one vector per light), when the user knows what
+  // the field will be relit in: with loo-area2, a weight from the lights' energy replaces the solid angle. Each light
+  // l counts relative to its own estimated relit error E_l = sum_t e_t L_lt^2 (e_t: the triangle's corners' sum), so
+  // that the ranking lowers the geometric mean of the relit errors, not the error of the brightest light: a
+  // triangle's weight is sqrt(sum_l L_lt^2 / E_l) over the lights with E_l > 0. One light gives its energy times a
+  // constant (a constant light of 1 ranks as loo-area2 itself). Empty: none.
+  std::vector<std::vector<double>> lights;
   int m = 16;  // directions added per iteration
   // exploration: the `explore` largest triangles above the minimum circumradius (by the ranking's weight: the solid
   // angle, or the light's energy) are tried before the ranking, whatever their error; the tolerance and the spacing
@@ -109,7 +113,7 @@ struct RefineResult {
   // weighted by its share of the solid angle (a third of its triangles'), sum(e_i A_i) / sum(|I_i|^2 A_i). With
   // leave-one-out it tracks the point-light relative SSE against held-out references at 1.3-7.7x (median 3.5) and
   // falls with it (bench-adaptive); the plateau rule reads it. The total error grows with the count of directions.
-  // With a target light (light non-empty) each direction is weighted by the square of its share of the light's energy
+  // With target lights (lights non-empty) each direction is weighted by the square of its share of the lights' weight
   // (a third of its triangles'), sum(e_i L_i^2) / sum(|I_i|^2 L_i^2), as the light-aware ranking weighs triangles: the
   // relative error where the light is, which bench-light-aware's plateau lines measure against the relit error; it is
   // not the relit error itself (that is 8-2100x smaller at 256 and 512 images, median 99: errors of both signs cancel

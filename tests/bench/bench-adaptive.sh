@@ -13,7 +13,9 @@
 # the relative SSE (the paper's measure, ruled by the worst directions) the median reference direction's error: what a
 # typical light direction sees. Then refine-next + triangulate per new image at the paper's resolution, 453x224.
 # MAPS and ENVMAPS name other maps (e.g. ENVMAPS=../shared/data/envmaps MAPS="courtyard forest interior night sunrise",
-# maps no choice was made in); SPEED=0 leaves out the speed section.
+# maps no choice was made in); SPEED=0 leaves out the speed section. The sessions take adaptive.mk's settings from the
+# environment too: LIGHT_AWARE=1 REFINE_MAPS="..." REFINE_ROTATE_DEG="$ROTS" refines for the very lights it is
+# evaluated in (a user who knows what the field will be relit in).
 # Under each table the sessions' wall and CPU time. Tables on stdout, CSV in build/bench/ (in BENCH_WORK when it is given).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -110,7 +112,9 @@ for scene in $SCENES; do
   [ "$ring_opt" = budget ] && first=$first-ring${NS##* }
   read -r em ex ring <<<"$(jq -r '.parameters | "\(.ERROR_MEASURE) \(.EXPLORE) \(.RING // 0)"' "$first/session.json")"
   [ "$ring_opt" = budget ] && ring="budget (the ring of each n, run to n)"
-  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em, RING=$ring; seeds: $SEEDS; mean [min, max] over seeds"
+  # LIGHT_AWARE=1 (REFINE_MAPS, REFINE_ROTATE_DEG from the environment): sessions refined for the lights named
+  aware=$(jq -r '.parameters | if .LIGHT_AWARE == "1" then ", LIGHT_AWARE=1 (refined for \(.REFINE_MAP | split(" ") | map(split("/")[-1]) | join(" ")) at \(.REFINE_ROTATE_DEG | split(" ") | length) angles)" else "" end' "$first/session.json")
+  echo "# $scene, ${RES}x$RES, narrow; adaptive N0=$n0, M=$m, EXPLORE=$ex, ERROR_MEASURE=$em, RING=$ring$aware; seeds: $SEEDS; mean [min, max] over seeds"
   echo "# the $REF_N point-light references are at least $(sort -g "$W/closest.txt" | head -1) degrees from every field direction; environment light in $MAPS ($ENVMAPS) against $ENV_REF_N directions relit"
   printf "%-5s | %-27s %-27s %-18s | %-9s %-9s %-5s | %-27s %-27s %-7s | %-9s %-9s\n" n "point fixed" "point adaptive" "adaptive images" \
     "median f." "(ad.)" ratio "env geomean fixed" "env geomean adaptive" ratio "env mean" "(ad.)"

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
+#include "core/threads.hpp"
 #include "field/field.hpp"
 #include "image/exr.hpp"
 #include "light/target.hpp"
@@ -18,8 +19,9 @@ int main(int argc, char** argv) {
   rf::RefineOptions opt;
   double min_radius_deg = 2;
   std::string measure = rf::error_measure_name(opt.measure), scheme = rf::scheme_name(opt.scheme);
-  std::string light_path, light_proj = "latlong";
-  double light_rotate_deg = 0;
+  std::vector<std::string> light_paths;
+  std::string light_proj = "latlong";
+  std::vector<double> light_rotate_deg{0};
   std::vector<int> roi_v;
   tool.app.add_option("SET", set_path, "the current set S_j (rf/set/1)")->required();
   tool.app.add_option("--tri", tri_path, "its triangulation (rf/tri/1)")->required();
@@ -70,13 +72,16 @@ int main(int argc, char** argv) {
   tool.app.add_option("--scheme", scheme, "the interpolation leave-one-out predicts with: solid-angle or planar")
       ->capture_default_str()
       ->check(CLI::IsMember({"solid-angle", "planar"}));
-  tool.app.add_option("--light", light_path,
-                      "the environment map the field will be relit in, when known (OpenEXR): with loo-area2, a "
-                      "triangle's corners' sum times the square of the light's energy over it");
-  tool.app.add_option("--light-projection", light_proj, "its projection: latlong, angular, fisheye")
+  tool.app.add_option("--light", light_paths,
+                      "the environment maps the field will be relit in, when known (OpenEXR): with loo-area2, a "
+                      "triangle's corners' sum times the square of the lights' energy over it, each light relative "
+                      "to its own estimated relit error");
+  tool.app.add_option("--light-projection", light_proj, "their projection: latlong, angular, fisheye")
       ->capture_default_str()
       ->check(CLI::IsMember({"latlong", "angular", "fisheye"}));
-  tool.app.add_option("--light-rotate-deg", light_rotate_deg, "the light turned about the vertical axis")
+  tool.app
+      .add_option("--light-rotate-deg", light_rotate_deg,
+                  "the lights turned about the vertical axis: each map at each of these angles")
       ->capture_default_str();
   std::string pool_path;
   tool.app.add_option(
@@ -108,14 +113,31 @@ int main(int argc, char** argv) {
       opt.pool = rf::read_pool(pool_path);
       inputs.push_back(pool_path);
     }
-    if (!light_path.empty()) {
+    rf::json light;  // what the set records: the light, or the lights in order (each map at each angle)
+    if (!light_paths.empty()) {
       if (opt.measure != rf::ErrorMeasure::loo_area2)
-        throw rf::Error(light_path, "", "a target light weights loo-area2; give --error loo-area2");
+        throw rf::Error(light_paths[0], "", "a target light weights loo-area2; give --error loo-area2");
+      const rf::Locator loc(tri);
       rf::MapLight how;
       how.projection = rf::parse_projection(light_proj);
-      how.rotate_rad = light_rotate_deg * M_PI / 180;
-      opt.light = rf::light_per_triangle(rf::Locator(tri), light_path, how);
-      inputs.push_back(light_path);
+      std::vector<rf::Image> maps;
+      for (const std::string& path : light_paths) {
+        maps.push_back(rf::read_exr(path));
+        rf::check_finite(maps.back(), path);
+        for (double deg : light_rotate_deg)
+          light.push_back({{"file", path}, {"projection", light_proj}, {"rotate_rad", deg * M_PI / 180}});
+        inputs.push_back(path);
+      }
+      // each map at each angle, the lights on the tool's threads
+      const size_t angles = light_rotate_deg.size();
+      opt.lights.resize(maps.size() * angles);
+      rf::in_batches(opt.lights.size(), rf::thread_count(), [&](size_t i) {
+        rf::MapLight turned = how;
+        turned.rotate_rad = light_rotate_deg[i % angles] * M_PI / 180;
+        opt.lights[i] = rf::with_file(light_paths[i / angles],
+                                      [&] { return rf::light_per_triangle(loc, maps[i / angles], turned); });
+      });
+      if (light.size() == 1) light = light[0];
     }
     if (!history_path.empty() && opt.measure != rf::ErrorMeasure::loo_fit)
       throw rf::UsageError("--history", "is for --error loo-fit only (the other measures need no history)");
@@ -149,10 +171,6 @@ int main(int argc, char** argv) {
     errors = rf::json();  // its text is all that is left to write: the next documents reuse its memory
     if (!inner_out.empty())
       files.emplace_back(inner_out, rf::manifest_text(inner_out, rf::inner_to_json(inner, config), "inner"));
-    const rf::json light =
-        light_path.empty()
-            ? rf::json()
-            : rf::json{{"file", light_path}, {"projection", light_proj}, {"rotate_rad", light_rotate_deg * M_PI / 180}};
     rf::json next = rf::next_set_json(r, opt.measure, opt.explore_auto, light);
     next["producer"] = rf::producer(tool.name(), tool.args(), inputs);
     files.emplace_back(out, rf::manifest_text(out, next, "set"));
