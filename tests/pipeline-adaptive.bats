@@ -326,7 +326,9 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   for f in set.json capture.json images/7.exr; do cmp d/adaptive/ref/$f d/fixed/ref/$f; done
   [ ! -e d/fixed/log/ref/capture.json.json ] && [ -e d/adaptive/log/ref/capture.json.json ]
   for f in set.json capture.json images/7.exr; do cmp d/adaptive/ref/$f d/light-aware/ref/$f; done
-  jq -e '.refinement.light.file | endswith("studio.exr")' d/light-aware/iter/002/set.json
+  # the light-aware session refined for the three maps it is relit in, each its copy in the session
+  jq -e '[.refinement.light[].file] == ["maps/city.exr", "maps/studio.exr", "maps/sunset.exr"]' d/light-aware/iter/002/set.json
+  for m in city studio sunset; do cmp "$ROOT/tests/data/envmaps/$m.exr" d/light-aware/maps/$m.exr; done
   # the summary's rows are the evaluations, all at 24 images: point light, then relit in the three maps
   for m in adaptive light-aware fixed; do
     row=$(grep "^$m " <<<"$output")
