@@ -46,8 +46,10 @@ EXPLORE ?= $(if $(filter 1,$(LIGHT_AWARE)),0,$(if $(wildcard $(SESSION)/session.
 # REFINE_ROTATE_DEG when it starts, then the ones session.json records, so that the session goes on refining for them
 # while MAP and ROTATE_DEG relight it elsewhere (refining the rest of a session for other lights is refused, as any
 # other change of a setting); "" without LIGHT_AWARE. A REFINE_MAP given as an absolute path is used as given.
+# (REFINE_MAPS given on a later run is a setting like the others: other maps than the session's are refused)
 REFINE_MAPS ?= $(MAP)
-REFINE_MAP ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_MAP),$(foreach m,$(REFINE_MAPS),maps/$(basename $(notdir $(m))).exr)))
+refine_copies = $(foreach m,$(REFINE_MAPS),maps/$(basename $(notdir $(m))).exr)
+REFINE_MAP ?= $(if $(filter 1,$(LIGHT_AWARE)),$(if $(filter command line environment,$(origin REFINE_MAPS)),$(refine_copies),$(or $(call recorded,REFINE_MAP),$(refine_copies))))
 REFINE_ROTATE_DEG ?= $(if $(filter 1,$(LIGHT_AWARE)),$(or $(call recorded,REFINE_ROTATE_DEG),$(ROTATE_DEG)))
 refine_light = $(if $(filter 1,$(LIGHT_AWARE)),--light $(REFINE_MAP) --light-rotate-deg $(REFINE_ROTATE_DEG))
 # the refinement's maps must be there (copied in by the run that started the session); order-only, so that a newer

@@ -169,6 +169,9 @@ adaptive() { make --no-print-directory -f "$ROOT/pipelines/adaptive.mk" WIDTH=20
   run --separate-stderr adaptive SESSION=m N0=48 ITERATIONS=4 M=8 TOLERANCE=0 LIGHT_AWARE=1 MAP="$ROOT/tests/data/envmaps/city.exr" REFINE_ROTATE_DEG=0
   [ "$status" -ne 0 ]
   [[ "$stderr" == *"m/session.json: the session was started with REFINE_ROTATE_DEG=0 180 (now 0)"* ]]
+  run --separate-stderr adaptive SESSION=m N0=48 ITERATIONS=4 M=8 TOLERANCE=0 LIGHT_AWARE=1 MAP="$ROOT/tests/data/envmaps/city.exr" REFINE_MAPS="$PWD/quarter.exr"
+  [ "$status" -ne 0 ]
+  [[ "$stderr" == *"m/session.json: the session was started with REFINE_MAP=maps/quarter.exr maps/other.exr (now maps/quarter.exr)"* ]]
   [ ! -e m/iter/004 ]
   # two maps of one name are refused before anything is made
   mkdir sub && cp quarter.exr sub/
