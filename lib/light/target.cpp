@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/manifest.hpp"
+#include "core/threads.hpp"
 #include "image/exr.hpp"
 #include "sphere/direction_set.hpp"
 #include "sphere/lens.hpp"
@@ -133,6 +134,24 @@ std::vector<double> light_per_triangle(const Locator& loc, const std::string& pa
   const Image map = read_exr(path);
   check_finite(map, path);
   return with_file(path, [&] { return light_per_triangle(loc, map, how); });
+}
+
+std::vector<std::vector<double>> lights_per_triangle(const Locator& loc, const std::vector<std::string>& paths,
+                                                     const std::vector<double>& rotate_rad, Projection projection) {
+  std::vector<Image> maps;
+  for (const std::string& path : paths) {
+    maps.push_back(read_exr(path));
+    check_finite(maps.back(), path);
+  }
+  const size_t angles = rotate_rad.size();
+  std::vector<std::vector<double>> out(maps.size() * angles);
+  in_batches(out.size(), thread_count(), [&](size_t i) {
+    MapLight how;
+    how.projection = projection;
+    how.rotate_rad = rotate_rad[i % angles];
+    out[i] = with_file(paths[i / angles], [&] { return light_per_triangle(loc, maps[i / angles], how); });
+  });
+  return out;
 }
 
 LightWeights weights_for_map(const Locator& loc, Scheme scheme, const Image& map, const MapLight& how) {

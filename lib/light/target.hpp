@@ -65,6 +65,10 @@ LightWeights weights_for_lights(const Locator& loc, Scheme scheme, const std::ve
 std::vector<double> light_per_triangle(const Locator& loc, const Image& map, const MapLight& how);
 // The same for the map read from `path` (finite pixels checked; errors name the file).
 std::vector<double> light_per_triangle(const Locator& loc, const std::string& path, const MapLight& how);
+// Several lights: each map of `paths` (read once, finite pixels checked) turned by each of `rotate_rad`, in that
+// order (light i is map i / rotate_rad.size() at angle i % rotate_rad.size()), on the tool's threads.
+std::vector<std::vector<double>> lights_per_triangle(const Locator& loc, const std::vector<std::string>& paths,
+                                                     const std::vector<double>& rotate_rad, Projection projection);
 
 // One texel of a map: its direction in the map's own frame (before rotation) and solid angle. A latlong row across
 // the horizon gives two parts. Exposed for tests.

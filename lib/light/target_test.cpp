@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
+#include "image/exr.hpp"
 #include "sphere/fixed_pattern.hpp"
 
 namespace rf {
@@ -179,6 +181,33 @@ TEST(TargetLight, LightPerTriangle) {
     if (t.dirs[v[0]].y() > 0 && t.dirs[v[1]].y() > 0 && t.dirs[v[2]].y() > 0) {
       EXPECT_GT(e[k], 0.0);
     }
+  }
+}
+
+TEST(TargetLight, LightsPerTriangleIsEachMapAtEachAngleInOrder) {
+  const Triangulation t = field(200);
+  const Locator loc(t);
+  // two real EXR files, each read once; light i is map i / 3 at angle i % 3, as light_per_triangle computes it
+  const Image east = latlong(256, 128, [](const Vec3& d) { return Rgb{{d.y() > 0 ? 1.0 : 0.0, 0, 0}}; });
+  const Image high = latlong(256, 128, [](const Vec3& d) { return Rgb{{0, 2 * d.z() * d.z(), 0}}; });
+  const std::string dir = ::testing::TempDir(), a = dir + "/lights_east.exr", b = dir + "/lights_high.exr";
+  write_exr(a, east, PixelFormat::float32);
+  write_exr(b, high, PixelFormat::float32);
+  const std::vector<double> angles{0, M_PI / 2, M_PI};
+  const auto all = lights_per_triangle(loc, {a, b}, angles, Projection::latlong);
+  ASSERT_EQ(all.size(), 6u);
+  for (size_t i = 0; i < all.size(); ++i) {
+    MapLight how;
+    how.rotate_rad = angles[i % 3];
+    EXPECT_EQ(all[i], light_per_triangle(loc, i < 3 ? east : high, how)) << "light " << i;
+  }
+  EXPECT_NE(all[0], all[2]);  // the half turn moves the east half to the west
+  // a missing map is an error naming it
+  try {
+    lights_per_triangle(loc, {a, dir + "/none.exr"}, angles, Projection::latlong);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("none.exr"), std::string::npos) << e.what();
   }
 }
 

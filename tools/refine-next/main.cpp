@@ -5,7 +5,6 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/manifest.hpp"
-#include "core/threads.hpp"
 #include "field/field.hpp"
 #include "image/exr.hpp"
 #include "light/target.hpp"
@@ -117,26 +116,14 @@ int main(int argc, char** argv) {
     if (!light_paths.empty()) {
       if (opt.measure != rf::ErrorMeasure::loo_area2)
         throw rf::Error(light_paths[0], "", "a target light weights loo-area2; give --error loo-area2");
-      const rf::Locator loc(tri);
-      rf::MapLight how;
-      how.projection = rf::parse_projection(light_proj);
-      std::vector<rf::Image> maps;
+      std::vector<double> rotate_rad;
+      for (double deg : light_rotate_deg) rotate_rad.push_back(deg * M_PI / 180);
+      opt.lights = rf::lights_per_triangle(rf::Locator(tri), light_paths, rotate_rad, rf::parse_projection(light_proj));
       for (const std::string& path : light_paths) {
-        maps.push_back(rf::read_exr(path));
-        rf::check_finite(maps.back(), path);
-        for (double deg : light_rotate_deg)
-          light.push_back({{"file", path}, {"projection", light_proj}, {"rotate_rad", deg * M_PI / 180}});
+        for (double rad : rotate_rad)
+          light.push_back({{"file", path}, {"projection", light_proj}, {"rotate_rad", rad}});
         inputs.push_back(path);
       }
-      // each map at each angle, the lights on the tool's threads
-      const size_t angles = light_rotate_deg.size();
-      opt.lights.resize(maps.size() * angles);
-      rf::in_batches(opt.lights.size(), rf::thread_count(), [&](size_t i) {
-        rf::MapLight turned = how;
-        turned.rotate_rad = light_rotate_deg[i % angles] * M_PI / 180;
-        opt.lights[i] = rf::with_file(light_paths[i / angles],
-                                      [&] { return rf::light_per_triangle(loc, maps[i / angles], turned); });
-      });
       if (light.size() == 1) light = light[0];
     }
     if (!history_path.empty() && opt.measure != rf::ErrorMeasure::loo_fit)
