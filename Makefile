@@ -176,6 +176,12 @@ bench-adaptive: deps
 # after bench-adaptive (its references and fixed fields): sessions refined for the light they are relit in
 bench-light-aware: deps
 	$(MAKE) --no-print-directory all && tests/bench/bench-light-aware.sh
+# bench-adaptive with sessions refined for the very 24 lights it evaluates in (its 3 maps at its 8 turns, LIGHT_AWARE=1
+# REFINE_MAPS): environment light with the lights known; the fixed rows are bench-adaptive's own (SPEED=0)
+BENCH_ENVMAPS := $(foreach m,city studio sunset,$(CURDIR)/tests/data/envmaps/$(m).exr)
+bench-known-lights: deps
+	$(MAKE) --no-print-directory all && SPEED=0 LIGHT_AWARE=1 REFINE_MAPS="$(BENCH_ENVMAPS)" \
+	  REFINE_ROTATE_DEG="0 45 90 135 180 225 270 315" tests/bench/bench-adaptive.sh
 # after bench-adaptive (its references, fixed fields and sessions): other patterns of the same n beside the charges
 bench-patterns: deps
 	$(MAKE) --no-print-directory all && tests/bench/bench-patterns.sh
@@ -244,5 +250,5 @@ print-layers:
 clean:
 	rm -rf bin build
 
-.PHONY: all deps lint format test test-build test-run man install print-layers sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-light-aware bench-patterns bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
+.PHONY: all deps lint format test test-build test-run man install print-layers sanitize fuzz bench bench-run bench-quick bench-geometry bench-field bench-adaptive bench-known-lights bench-light-aware bench-patterns bench-viewer bench-hdr bench-rig bench-loo bench-replay demo report view clean
 -include $(shell find build -name '*.d' 2>/dev/null)
