@@ -132,6 +132,10 @@ setup() {
   jq -e '.refinement.light | length == 2' l3.json
   in_sector() { jq '[.inserted[].phi_rad * 57.29577951308232 | select(. >= -20 and . <= 110 or . >= 340)] | length' "$1"; }
   [ "$(in_sector eb.json)" -eq 0 ] && [ "$(in_sector e3.json)" -ge 3 ]
+  # a black light has no relit error to lower: it adds nothing (the ranking is the other light's alone)
+  make-test-exr black.exr 64 32 const 0 0 0
+  refine-next set.json --tri tri.json -m 8 --light quarter.exr black.exr -o l4.json --errors e4.json
+  cmp <(jq -c '[.triangles[].error, .inserted]' e0.json) <(jq -c '[.triangles[].error, .inserted]' e4.json)
   run --separate-stderr refine-next set.json --tri tri.json --light quarter.exr missing.exr -o x.json --errors ex.json
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"missing.exr"* ]]
