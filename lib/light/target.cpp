@@ -130,12 +130,6 @@ std::vector<double> light_per_triangle(const Locator& loc, const Image& map, con
   return w;
 }
 
-std::vector<double> light_per_triangle(const Locator& loc, const std::string& path, const MapLight& how) {
-  const Image map = read_exr(path);
-  check_finite(map, path);
-  return with_file(path, [&] { return light_per_triangle(loc, map, how); });
-}
-
 std::vector<std::vector<double>> lights_per_triangle(const Locator& loc, const std::vector<std::string>& paths,
                                                      const std::vector<double>& rotate_rad, Projection projection) {
   std::vector<Image> maps;

@@ -63,10 +63,9 @@ LightWeights weights_for_lights(const Locator& loc, Scheme scheme, const std::ve
 // horizon belongs to the triangle of the boundary edge above it (the arc rule interpolates it from that edge's ends),
 // light below the horizon to none.
 std::vector<double> light_per_triangle(const Locator& loc, const Image& map, const MapLight& how);
-// The same for the map read from `path` (finite pixels checked; errors name the file).
-std::vector<double> light_per_triangle(const Locator& loc, const std::string& path, const MapLight& how);
-// Several lights: each map of `paths` (read once, finite pixels checked) turned by each of `rotate_rad`, in that
-// order (light i is map i / rotate_rad.size() at angle i % rotate_rad.size()), on the tool's threads.
+// The same for several lights: each map of `paths` (read once, finite pixels checked; errors name the file) turned
+// by each of `rotate_rad`, in that order (light i is map i / rotate_rad.size() at angle i % rotate_rad.size()), on the
+// tool's threads.
 std::vector<std::vector<double>> lights_per_triangle(const Locator& loc, const std::vector<std::string>& paths,
                                                      const std::vector<double>& rotate_rad, Projection projection);
 
