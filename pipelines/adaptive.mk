@@ -90,8 +90,7 @@ endif
 # REFINE_MAPS other than MAP are copied in as MAP is (common.mk), each under its own name
 define refine_map_copy
 $(SESSION)/maps/$(basename $(notdir $(1))).exr: $(1)
-	@mkdir -p $$(@D)
-	cp $$< $$@.tmp.$$$$$$$$ && mv $$@.tmp.$$$$$$$$ $$@
+	$$(copy_in)
 endef
 $(foreach m,$(filter-out $(MAP),$(REFINE_MAPS)),$(if $(filter $(LIGHT),$(basename $(notdir $(m)))),\
   $(error REFINE_MAPS: $(m) has the name of MAP ($(MAP)); the session keeps its maps by name: rename one),\

@@ -105,10 +105,10 @@ REF_SET := $(SESSION)/ref/set.json
 REF_CAPTURE := $(SESSION)/ref/capture.json
 EVAL := $(SESSION)/eval/ref.json
 
-# The map is copied in, so the session is self-contained.
+# The map is copied in, so the session is self-contained (copy_in: a temporary in the target's folder, renamed).
+copy_in = mkdir -p $(@D) && cp $< $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 $(ENV): $(MAP)
-	@mkdir -p $(@D)
-	cp $< $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+	$(copy_in)
 
 # SCHEME=auto: beyond the paper, for sparse captures: the final field's own interpolating RBF, its width, ridge and
 # degree chosen by leave-one-out on its images (scheme-fit, scheme.json), for the weights and the evaluation; its
