@@ -168,37 +168,48 @@ bench-run: all build/bench-geometry build/bench-exr-read build/bench-analysis-st
 
 # the parts alone
 bench-geometry: deps
-	$(MAKE) --no-print-directory all build/bench-geometry && build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
+	$(MAKE) --no-print-directory all build/bench-geometry
+	build/bench-geometry tests/data/envmaps/studio.exr $(BENCH_MODE)
 bench-field: deps
-	$(MAKE) --no-print-directory all build/bench-exr-read && tests/bench/bench-field.sh
+	$(MAKE) --no-print-directory all build/bench-exr-read
+	tests/bench/bench-field.sh
 bench-adaptive: deps
-	$(MAKE) --no-print-directory all && tests/bench/bench-adaptive.sh
+	$(MAKE) --no-print-directory all
+	tests/bench/bench-adaptive.sh
 # after bench-adaptive (its references and fixed fields): sessions refined for the light they are relit in
 bench-light-aware: deps
-	$(MAKE) --no-print-directory all && tests/bench/bench-light-aware.sh
+	$(MAKE) --no-print-directory all
+	tests/bench/bench-light-aware.sh
 # bench-adaptive with sessions refined for the very 24 lights it evaluates in (its 3 maps at its 8 turns, LIGHT_AWARE=1
 # REFINE_MAPS): environment light with the lights known; the fixed rows are bench-adaptive's own (SPEED=0)
 BENCH_ENVMAPS := $(foreach m,city studio sunset,$(CURDIR)/tests/data/envmaps/$(m).exr)
 bench-known-lights: deps
-	$(MAKE) --no-print-directory all && SPEED=0 LIGHT_AWARE=1 REFINE_MAPS="$(BENCH_ENVMAPS)" \
+	$(MAKE) --no-print-directory all
+	SPEED=0 LIGHT_AWARE=1 REFINE_MAPS="$(BENCH_ENVMAPS)" \
 	  REFINE_ROTATE_DEG="0 45 90 135 180 225 270 315" tests/bench/bench-adaptive.sh
 # after bench-adaptive (its references, fixed fields and sessions): other patterns of the same n beside the charges
 bench-patterns: deps
-	$(MAKE) --no-print-directory all && tests/bench/bench-patterns.sh
+	$(MAKE) --no-print-directory all
+	tests/bench/bench-patterns.sh
 bench-hdr: deps
 	scripts/install-deps bench
-	$(MAKE) --no-print-directory all build/bench-hdr build/exr-rel && tests/bench/bench-hdr.sh
+	$(MAKE) --no-print-directory all build/bench-hdr build/exr-rel
+	tests/bench/bench-hdr.sh
 bench-rig: deps
-	$(MAKE) --no-print-directory all && tests/bench/bench-rig.sh
+	$(MAKE) --no-print-directory all
+	tests/bench/bench-rig.sh
 bench-loo: deps
 	scripts/install-deps bench
-	$(MAKE) --no-print-directory all && tests/bench/bench-loo.sh
+	$(MAKE) --no-print-directory all
+	tests/bench/bench-loo.sh
 bench-replay: deps
 	scripts/install-deps bench
-	$(MAKE) --no-print-directory all && tests/bench/bench-replay.sh
+	$(MAKE) --no-print-directory all
+	tests/bench/bench-replay.sh
 bench-viewer: deps
 	scripts/install-deps bench
-	$(MAKE) --no-print-directory all build/png-diff && tests/bench/bench-viewer.sh
+	$(MAKE) --no-print-directory all build/png-diff
+	tests/bench/bench-viewer.sh
 
 # make bench-quick: the same without the 10,000-direction pattern (about 5 minutes on its own)
 bench-quick: deps
