@@ -120,6 +120,8 @@ setup() {
   for e in e0 e1 eb; do jq -e '([.triangles[].error] | add - 1 | fabs) < 1e-9' $e.json; done
   # each map at each angle: the lights' terms add, triangle by triangle
   refine-next set.json --tri tri.json -m 8 --light quarter.exr --light-rotate-deg 0 180 -o l2.json --errors e2.json
+  refine-next set.json --tri tri.json -m 8 --light quarter.exr --light-rotate-deg 0,180 -o l5.json --errors e5.json
+  cmp <(jq -c 'del(.producer)' e2.json) <(jq -c 'del(.producer)' e5.json)  # the angles with commas alike
   jq -e '.refinement.light | length == 2 and .[0].file == "quarter.exr" and .[0].rotate_rad == 0
     and (.[1].rotate_rad - 3.141592653589793 | fabs) < 1e-12' l2.json
   jq -n -e --slurpfile a e0.json --slurpfile b e1.json --slurpfile c e2.json '

@@ -80,7 +80,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"latlong", "angular", "fisheye"}));
   tool.app
       .add_option("--light-rotate-deg", light_rotate_deg,
-                  "the lights turned about the vertical axis: each map at each of these angles")
+                  "the lights turned about the vertical axis: each map at each of these angles (spaces or commas)")
+      ->delimiter(',')
       ->capture_default_str();
   std::string pool_path;
   tool.app.add_option(
